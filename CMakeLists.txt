@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.16)
+project(auvlos VERSION 0.1.0 DESCRIPTION "Vector-field / LOS path following for AUVs" LANGUAGES C CXX)
+
+# Options are on by default only when auvlos is the top-level project, so that a parent
+# project using add_subdirectory() gets the core and nothing else.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(AUVLOS_TOP_LEVEL ON)
+else()
+  set(AUVLOS_TOP_LEVEL OFF)
+endif()
+if(CMAKE_CROSSCOMPILING)
+  set(AUVLOS_HOST_DEFAULT OFF)   # firmware builds: the core and the firmware images only
+else()
+  set(AUVLOS_HOST_DEFAULT ${AUVLOS_TOP_LEVEL})
+endif()
+
+option(AUVLOS_BUILD_SIM "Build the simulator library auvlos::sim (host only)" ${AUVLOS_HOST_DEFAULT})
+option(AUVLOS_BUILD_TESTS "Build the test suite" ${AUVLOS_HOST_DEFAULT})
+option(AUVLOS_BUILD_APPS "Build auvsim and the other apps" ${AUVLOS_HOST_DEFAULT})
+option(AUVLOS_BUILD_BENCHMARKS "Build the Google Benchmark app" ${AUVLOS_HOST_DEFAULT})
+option(AUVLOS_BUILD_FIRMWARE "Build the Cortex-M firmware images (cross builds)" ${CMAKE_CROSSCOMPILING})
+option(AUVLOS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(AUVLOS_INSTALL "Generate the install rules" ${AUVLOS_TOP_LEVEL})
+option(AUVLOS_WERROR "Treat warnings on auvlos's own targets as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(AuvlosWarnings)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# --- auvlos::core: header-only, fixed-size Eigen, no heap, no exceptions -------------------
+add_library(auvlos_core INTERFACE)
+add_library(auvlos::core ALIAS auvlos_core)
+set_target_properties(auvlos_core PROPERTIES EXPORT_NAME core)
+target_compile_features(auvlos_core INTERFACE cxx_std_17)
+target_include_directories(auvlos_core INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(auvlos_core INTERFACE Eigen3::Eigen)
+
+if(AUVLOS_BUILD_SIM)
+  add_subdirectory(src)
+endif()
+if(AUVLOS_BUILD_APPS OR AUVLOS_BUILD_BENCHMARKS OR AUVLOS_BUILD_FIRMWARE)
+  add_subdirectory(apps)
+endif()
+if(AUVLOS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUVLOS_INSTALL)
+  include(AuvlosInstall)
+endif()

@@ -1,0 +1,1 @@
+include(GNUInstallDirs)  # placeholder until the install rules land

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Install the Debian 12 packages auvlos needs, only those that are missing (idempotent).
+# Usage: cmake/deps.sh GROUP...   groups: build plots test firmware all
+#   build     compiler, CMake, Eigen, Boost (odeint), yaml-cpp, Catch2, Google Benchmark
+#   plots     Debian's python3 with matplotlib, for the PNG figures
+#   test      clang (fuzzers, clang-tidy), cppcheck, sanitizer runtimes
+#   firmware  arm-none-eabi cross toolchain, newlib, qemu-system-arm
+set -euo pipefail
+
+declare -A GROUP=(
+  [build]="cmake make g++ libeigen3-dev libboost-dev libyaml-cpp-dev catch2 libbenchmark-dev"
+  [plots]="python3 python3-matplotlib python3-numpy"
+  [test]="clang clang-tidy cppcheck libclang-rt-14-dev"
+  [firmware]="gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
+)
+
+wanted=()
+for g in "$@"; do
+  if [ "$g" = all ]; then
+    for k in build plots test firmware; do wanted+=(${GROUP[$k]}); done
+  elif [ -n "${GROUP[$g]:-}" ]; then
+    wanted+=(${GROUP[$g]})
+  else
+    echo "deps.sh: unknown group '$g' (build plots test firmware all)" >&2
+    exit 2
+  fi
+done
+
+missing=()
+for p in "${wanted[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "deps.sh: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}" >/dev/null

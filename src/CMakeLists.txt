@@ -1,0 +1,18 @@
+# auvlos::sim: the host-side simulator (plant, scenario loader, logging). It may allocate and
+# throw at its edges; the core it links stays heap- and exception-free.
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+file(GLOB_RECURSE AUVLOS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT AUVLOS_SIM_SOURCES)
+  # No simulator sources yet: an interface target keeps the name usable.
+  add_library(auvlos_sim INTERFACE)
+  target_link_libraries(auvlos_sim INTERFACE auvlos::core Boost::headers yaml-cpp)
+else()
+  add_library(auvlos_sim STATIC ${AUVLOS_SIM_SOURCES})
+  target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp)
+  target_compile_features(auvlos_sim PUBLIC cxx_std_17)
+  auvlos_set_warnings(auvlos_sim)
+endif()
+add_library(auvlos::sim ALIAS auvlos_sim)
+set_target_properties(auvlos_sim PROPERTIES EXPORT_NAME sim)
