@@ -1,0 +1,133 @@
+/// @file
+/// The REMUS 100 6-DOF plant model: parameters, the precomputed model, the plant state
+/// and its time derivative (one evaluation of the equations of motion).
+///
+/// References:
+///  [1] T. I. Fossen, Handbook of Marine Craft Hydrodynamics and Motion Control, 2nd ed.,
+///      Wiley 2021: kinematics (ch. 2), rigid-body and added-mass matrices and the
+///      Coriolis matrices from M (ch. 3, 6), restoring forces g(η) (ch. 4), currents (ch. 8).
+///  [2] T. I. Fossen, Python Vehicle Simulator, vehicle `remus100` (the REMUS 100 model:
+///      spheroid hull with Lamb's added mass, linear damping from time constants,
+///      hull lift/drag, strip-theory cross-flow drag, fin forces, propeller map).
+///  [3] B. Allen, W. S. Vorus, T. Prestero, "Propulsion system performance enhancements on
+///      REMUS AUVs", OCEANS 2000 (propeller thrust and torque coefficients).
+///
+/// Conventions: NED frame {n} (x north, y east, z down) and body frame {b} (x forward,
+/// y starboard, z down), origin CO at the hull centre; ZYX Euler angles, θ > 0 nose up.
+/// ν is the body velocity relative to EARTH; the current enters through ν_r = ν − ν_c.
+/// Signs: δ_r > 0 turns to starboard (r > 0); δ_s > 0 pitches the nose down (q < 0);
+/// n > 0 [rpm] pushes forward, n < 0 brakes (thrust from KT0 only).
+/// ψ is not wrapped by the plant (it is continuous through ±π).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "auvlos/sim/plant/current.hpp"
+#include "auvlos/types.hpp"
+
+namespace auvlos::sim {
+
+/// Published REMUS 100 constants (Fossen's remus100 model [2], propeller data [3]).
+/// Mass, inertia and added mass are derived from the hull (a prolate spheroid, neutrally
+/// buoyant at net_buoyancy_n = 0) by makeRemus100().
+struct Remus100Params {
+  double density_kgpm3{1026.0};               ///< sea-water density ρ [kg/m³]
+  double gravity_mps2{9.81};                  ///< gravity g [m/s²]
+  double length_m{1.6};                       ///< hull length L [m]
+  double diameter_m{0.19};                    ///< hull diameter d [m]
+  Vec3<double> cg_body_m{0.0, 0.0, 0.02};     ///< CG w.r.t. CO in {b} [m]; z_g > z_b required
+  Vec3<double> cb_body_m{0.0, 0.0, 0.0};      ///< CB w.r.t. CO in {b} [m]
+  double net_buoyancy_n{0.0};                 ///< B − W [N]; > 0 floats up (W = m g)
+  double hull_drag_coefficient{0.42};         ///< hull drag C_d (CD_0 = C_d π b² / S) [-]
+  double crossflow_drag_coefficient{1.1977288343558283};  ///< 2-D cross-flow C_d (Hoerner) [-]
+  double roll_added_inertia_ratio{0.3};       ///< M_A44 = ratio · I_x [-]
+  double surge_time_constant_s{20.0};         ///< linear surge damping time constant [s]
+  double sway_time_constant_s{20.0};          ///< linear sway damping time constant [s]
+  double heave_time_constant_s{20.0};         ///< linear heave damping time constant [s]
+  double roll_damping_ratio{0.3};             ///< relative damping ζ of roll [-]
+  double pitch_damping_ratio{0.8};            ///< relative damping ζ of pitch [-]
+  double yaw_time_constant_s{1.0};            ///< linear yaw damping time constant [s]
+  double fin_area_m2{0.00665};                ///< area of one fin [m²]; rudder/stern pair 2×
+  double rudder_lift_slope{0.5};              ///< CL_δr [1/rad]
+  double stern_plane_lift_slope{0.7};         ///< CL_δs [1/rad]
+  double rudder_limit_rad{0.2617993877991494};       ///< |δ_r| limit (15°) [rad]
+  double stern_plane_limit_rad{0.2617993877991494};  ///< |δ_s| limit (15°) [rad]
+  double rpm_limit{1525.0};                   ///< |n| limit [rpm]
+  double fin_time_constant_s{0.1};            ///< first-order lag T_δ of both fins [s]
+  double propeller_time_constant_s{1.0};      ///< first-order lag T_n of the propeller [s]
+  double propeller_diameter_m{0.14};          ///< D_p [m]
+  double thrust_deduction{0.1};               ///< thrust deduction t [-]
+  double advance_speed_ratio{0.944};          ///< V_a / U [-]
+  double advance_ratio_max{0.6632};           ///< J_max of the KT/KQ map [-]
+  double kt0{0.4566};                         ///< thrust coefficient at J = 0 [-]
+  double kq0{0.0700};                         ///< torque coefficient at J = 0 [-]
+  double kt_max{0.1798};                      ///< thrust coefficient at J_max [-]
+  double kq_max{0.0312};                      ///< torque coefficient at J_max [-]
+};
+
+/// The model with every constant precomputed from Remus100Params (see makeRemus100()).
+/// Plain data, copied freely; the derivative reads it only.
+struct Remus100Model {
+  Remus100Params params{};                      ///< the validated parameters
+  double mass_kg{0.0};                          ///< m = 4/3 π ρ a b² [kg]
+  Vec3<double> inertia_kgm2{Vec3<double>::Zero()};  ///< [I_x, I_y, I_z] about CG [kg m²]
+  double weight_n{0.0};                         ///< W = m g [N]
+  double buoyancy_n{0.0};                       ///< B = W + net_buoyancy_n [N]
+  Mat6<double> mass_rigid_body{Mat6<double>::Zero()};  ///< M_RB in CO [kg, kg m, kg m²]
+  Mat6<double> mass_added{Mat6<double>::Zero()};       ///< M_A (diagonal) [same units]
+  Mat6<double> mass{Mat6<double>::Zero()};             ///< M = M_RB + M_A
+  Mat6<double> mass_inverse{Mat6<double>::Zero()};     ///< M⁻¹
+  Vec6<double> linear_damping{Vec6<double>::Zero()};   ///< diag D; D11, D22 × exp(−3 U_r) at run time
+  double hull_area_m2{0.0};                     ///< reference area S = 0.7 L d [m²]
+  double hull_aspect_ratio{0.0};                ///< AR = d² / S [-]
+  double hull_lift_slope{0.0};                  ///< CL_α = π AR / (1 + √(1 + (AR/2)²)) [1/rad]
+  double hull_zero_lift_drag{0.0};              ///< CD_0 = C_d π b² / S [-]
+  double fin_position_x_m{0.0};                 ///< x_r = x_s = −L/2 [m]
+};
+
+/// Derive the model from the parameters (Fossen 2021 §3.3, §6.4 and [2]): spheroid mass
+/// and inertia, M_RB = Hᵀ diag(m, m, m, I_x, I_y, I_z) H, Lamb's added mass, linear damping
+/// from the time constants, hull lift/drag constants. Pure.
+/// @throws std::invalid_argument naming the field when a parameter is non-finite or out of
+///         range (non-positive lengths, areas, time constants or limits; z_g <= z_b; ...).
+Remus100Model makeRemus100(const Remus100Params& params = Remus100Params{});
+
+/// Plant state: pose, body velocity and the actuator states.
+struct PlantState {
+  Vec6<double> eta{Vec6<double>::Zero()};  ///< η: [x, y, z] NED position of CO [m], [φ, θ, ψ] [rad]
+  Vec6<double> nu{Vec6<double>::Zero()};   ///< ν: [u, v, w] [m/s], [p, q, r] [rad/s], body, rel. earth
+  double rudder_rad{0.0};                  ///< rudder state δ_r [rad]
+  double stern_plane_rad{0.0};             ///< stern-plane state δ_s [rad]
+  double rpm{0.0};                         ///< propeller state n [rpm]
+};
+
+/// Time derivative of a PlantState, same layout: η̇ [m/s, rad/s], ν̇ [m/s², rad/s²],
+/// δ̇_r, δ̇_s [rad/s], ṅ [rpm/s].
+using PlantStateRate = PlantState;
+
+/// Actuator commands, held constant over a plant step. They act only through the lags.
+struct ActuatorCommand {
+  double rudder_rad{0.0};       ///< rudder command δ_r,c [rad]
+  double stern_plane_rad{0.0};  ///< stern-plane command δ_s,c [rad]
+  double rpm{0.0};              ///< propeller command n_c [rpm]
+};
+
+/// The plant state as one 15-vector [η, ν, δ_r, δ_s, n] (the integrator's state type).
+using PlantVector = Eigen::Matrix<double, 15, 1>;
+
+/// Pack a state into the integrator's vector.
+PlantVector toVector(const PlantState& state) noexcept;
+/// Unpack the integrator's vector.
+PlantState fromVector(const PlantVector& x) noexcept;
+
+/// One evaluation of the REMUS 100 equations of motion (remus100.md eqs. 1–13, [1], [2]):
+/// ν̇ = a_c + M⁻¹ (τ + τ_ld + τ_cf − (C(ν_r) + D(U_r)) ν_r − g(η)), η̇ = J(η) ν, and the
+/// first-order actuator lags. Actuator states are clipped to their limits before they make
+/// forces, and the lag rates use the clipped states; commands are clipped too (beyond the
+/// reference model, which assumes saturated commands), so a state never winds up past a limit.
+/// Precondition: |θ| < 90° (T(Θ) is singular there; the Plant stops before).
+/// No allocation; the output is non-finite only when the input is.
+PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,
+                               const ActuatorCommand& command, const Current& current) noexcept;
+
+}  // namespace auvlos::sim

@@ -1,0 +1,328 @@
+// REMUS 100 equations of motion (see include/auvlos/sim/plant/remus100.hpp for references
+// and conventions). Equation numbers "eq. N" refer to the model as written out in the
+// project's plant notes: current (1), relative speeds (2), clipping (3), propeller (4),
+// Coriolis (5), damping (6), hull lift/drag (7), cross-flow drag (8), restoring (9),
+// fins (10), forces (11), acceleration (12), actuator lags (13).
+#include "auvlos/sim/plant/remus100.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/LU>
+
+#include "auvlos/math/rotation.hpp"
+
+namespace auvlos::sim {
+namespace {
+
+constexpr double kPi = 3.141592653589793238462643383279502884;
+constexpr double kHullAreaFactor = 0.7;       // S = 0.7 L d, the hull's reference area [-]
+constexpr double kHullSpanEfficiency = 0.7;   // induced drag CL² / (π 0.7 AR) [-]
+constexpr double kSurgeSwayDampingDecay = 3.0;  // D11, D22 scaled by exp(-3 U_r) [s/m]
+constexpr double kPropellerTorqueScale = 0.1;   // roll moment K_p / 10 of the reference model [-]
+constexpr int kCrossFlowStrips = 21;            // strips x_i = -L/2 + i L/20, i = 0..20
+
+// S(a): S(a) b = a × b.
+Mat3<double> skew(const Vec3<double>& a) {
+  Mat3<double> s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
+// Coriolis–centripetal matrix of a symmetric 6×6 inertia matrix (Fossen 2021, ch. 3 and 6).
+Mat6<double> coriolisFromMass(const Mat6<double>& m, const Vec6<double>& nu) {
+  const Vec3<double> nu1 = nu.head<3>();
+  const Vec3<double> nu2 = nu.tail<3>();
+  const Vec3<double> a1 = m.topLeftCorner<3, 3>() * nu1 + m.topRightCorner<3, 3>() * nu2;
+  const Vec3<double> a2 = m.bottomLeftCorner<3, 3>() * nu1 + m.bottomRightCorner<3, 3>() * nu2;
+  Mat6<double> c;
+  c.topLeftCorner<3, 3>().setZero();
+  c.topRightCorner<3, 3>() = -skew(a1);
+  c.bottomLeftCorner<3, 3>() = -skew(a1);
+  c.bottomRightCorner<3, 3>() = -skew(a2);
+  return c;
+}
+
+// Restoring forces g(η) (Fossen 2021, ch. 4), from the attitude only.
+Vec6<double> restoring(double weight_n, double buoyancy_n, const Vec3<double>& r_g,
+                       const Vec3<double>& r_b, double phi, double theta) {
+  const double sp = std::sin(phi);
+  const double cp = std::cos(phi);
+  const double st = std::sin(theta);
+  const double ct = std::cos(theta);
+  const double wb = weight_n - buoyancy_n;
+  const Vec3<double> moment_arm = weight_n * r_g - buoyancy_n * r_b;  // [x, y, z]_g W − [..]_b B
+  Vec6<double> g;
+  g << wb * st, -wb * ct * sp, -wb * ct * cp,
+      -moment_arm.y() * ct * cp + moment_arm.z() * ct * sp,
+      moment_arm.z() * st + moment_arm.x() * ct * cp,
+      -moment_arm.x() * ct * sp - moment_arm.y() * st;
+  return g;
+}
+
+double clipSymmetric(double x, double limit) { return std::clamp(x, -limit, limit); }
+
+void require(bool ok, const char* field, const char* rule) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("Remus100Params.") + field + " " + rule);
+  }
+}
+
+struct NamedValue {
+  double value;      // the parameter's value
+  const char* name;  // its field name
+};
+
+void validate(const Remus100Params& p) {
+  const NamedValue positive[] = {
+      {p.density_kgpm3, "density_kgpm3"}, {p.gravity_mps2, "gravity_mps2"},
+      {p.length_m, "length_m"}, {p.diameter_m, "diameter_m"},
+      {p.surge_time_constant_s, "surge_time_constant_s"}, {p.sway_time_constant_s, "sway_time_constant_s"},
+      {p.heave_time_constant_s, "heave_time_constant_s"}, {p.yaw_time_constant_s, "yaw_time_constant_s"},
+      {p.fin_area_m2, "fin_area_m2"}, {p.rudder_limit_rad, "rudder_limit_rad"},
+      {p.stern_plane_limit_rad, "stern_plane_limit_rad"}, {p.rpm_limit, "rpm_limit"},
+      {p.fin_time_constant_s, "fin_time_constant_s"},
+      {p.propeller_time_constant_s, "propeller_time_constant_s"},
+      {p.propeller_diameter_m, "propeller_diameter_m"}, {p.advance_ratio_max, "advance_ratio_max"}};
+  for (const NamedValue& f : positive) {
+    require(std::isfinite(f.value) && f.value > 0.0, f.name, "must be finite and > 0");
+  }
+  const NamedValue non_negative[] = {
+      {p.hull_drag_coefficient, "hull_drag_coefficient"},
+      {p.crossflow_drag_coefficient, "crossflow_drag_coefficient"},
+      {p.roll_added_inertia_ratio, "roll_added_inertia_ratio"},
+      {p.roll_damping_ratio, "roll_damping_ratio"}, {p.pitch_damping_ratio, "pitch_damping_ratio"},
+      {p.advance_speed_ratio, "advance_speed_ratio"}, {p.thrust_deduction, "thrust_deduction"}};
+  for (const NamedValue& f : non_negative) {
+    require(std::isfinite(f.value) && f.value >= 0.0, f.name, "must be finite and >= 0");
+  }
+  const NamedValue finite[] = {{p.net_buoyancy_n, "net_buoyancy_n"},
+                               {p.rudder_lift_slope, "rudder_lift_slope"},
+                               {p.stern_plane_lift_slope, "stern_plane_lift_slope"},
+                               {p.kt0, "kt0"}, {p.kq0, "kq0"}, {p.kt_max, "kt_max"}, {p.kq_max, "kq_max"}};
+  for (const NamedValue& f : finite) {
+    require(std::isfinite(f.value), f.name, "must be finite");
+  }
+  require(p.thrust_deduction < 1.0, "thrust_deduction", "must be < 1");
+  require(p.diameter_m < p.length_m, "diameter_m", "must be smaller than length_m (prolate hull)");
+  require(p.cg_body_m.allFinite(), "cg_body_m", "must be finite");
+  require(p.cb_body_m.allFinite(), "cb_body_m", "must be finite");
+  require(p.cg_body_m.z() > p.cb_body_m.z(), "cg_body_m",
+          "z must exceed cb_body_m z (metacentric height > 0)");
+}
+
+}  // namespace
+
+Remus100Model makeRemus100(const Remus100Params& params) {
+  validate(params);
+  const Remus100Params& p = params;
+  Remus100Model model;
+  model.params = p;
+
+  // Prolate spheroid hull, neutrally buoyant at net_buoyancy_n = 0 (as in Fossen's remus100 model).
+  const double a = 0.5 * p.length_m;
+  const double b = 0.5 * p.diameter_m;
+  const double m = 4.0 / 3.0 * kPi * p.density_kgpm3 * a * b * b;
+  const double ix = 2.0 / 5.0 * m * b * b;
+  const double iy = 1.0 / 5.0 * m * (a * a + b * b);
+  model.mass_kg = m;
+  model.inertia_kgm2 = Vec3<double>(ix, iy, iy);
+  model.weight_n = m * p.gravity_mps2;
+  model.buoyancy_n = model.weight_n + p.net_buoyancy_n;
+
+  // M_RB = Hᵀ diag(m, m, m, I_x, I_y, I_z) H, H = [[I, S(r_bg)ᵀ], [0, I]] (Fossen 2021, ch. 3).
+  Mat6<double> h = Mat6<double>::Identity();
+  h.topRightCorner<3, 3>() = skew(p.cg_body_m).transpose();
+  Vec6<double> cg_inertia;
+  cg_inertia << m, m, m, ix, iy, iy;
+  model.mass_rigid_body = h.transpose() * cg_inertia.asDiagonal() * h;
+
+  // Lamb's k-factors of the spheroid (H. Lamb, Hydrodynamics, 1932; used by Fossen's remus100 model).
+  const double e = std::sqrt(1.0 - (b / a) * (b / a));
+  const double e2 = e * e;
+  const double e3 = e2 * e;
+  const double log_term = std::log((1.0 + e) / (1.0 - e));
+  const double alpha0 = 2.0 * (1.0 - e2) / e3 * (0.5 * log_term - e);
+  const double beta0 = 1.0 / e2 - (1.0 - e2) / (2.0 * e3) * log_term;
+  const double k1 = alpha0 / (2.0 - alpha0);
+  const double k2 = beta0 / (2.0 - beta0);
+  const double k_prime =
+      e2 * e2 * (beta0 - alpha0) / ((2.0 - e2) * (2.0 * e2 - (2.0 - e2) * (beta0 - alpha0)));
+  Vec6<double> added;
+  added << m * k1, m * k2, m * k2, p.roll_added_inertia_ratio * ix, k_prime * iy, k_prime * iy;
+  model.mass_added = added.asDiagonal();
+  model.mass = model.mass_rigid_body + model.mass_added;
+  model.mass_inverse = model.mass.inverse();
+
+  // Linear damping from time constants and relative damping ratios (Fossen's remus100 model).
+  const Mat6<double>& mm = model.mass;
+  const double metacentric_z = p.cg_body_m.z() - p.cb_body_m.z();
+  const double w_roll = std::sqrt(model.weight_n * metacentric_z / mm(3, 3));
+  const double w_pitch = std::sqrt(model.weight_n * metacentric_z / mm(4, 4));
+  model.linear_damping << mm(0, 0) / p.surge_time_constant_s, mm(1, 1) / p.sway_time_constant_s,
+      mm(2, 2) / p.heave_time_constant_s, mm(3, 3) * 2.0 * p.roll_damping_ratio * w_roll,
+      mm(4, 4) * 2.0 * p.pitch_damping_ratio * w_pitch, mm(5, 5) / p.yaw_time_constant_s;
+
+  // Hull lift and drag (as in Fossen's remus100 model).
+  model.hull_area_m2 = kHullAreaFactor * p.length_m * p.diameter_m;
+  model.hull_aspect_ratio = p.diameter_m * p.diameter_m / model.hull_area_m2;
+  const double ar = model.hull_aspect_ratio;
+  model.hull_lift_slope = kPi * ar / (1.0 + std::sqrt(1.0 + 0.25 * ar * ar));
+  model.hull_zero_lift_drag = p.hull_drag_coefficient * kPi * b * b / model.hull_area_m2;
+  model.fin_position_x_m = -a;
+  return model;
+}
+
+PlantVector toVector(const PlantState& state) noexcept {
+  PlantVector x;
+  x << state.eta, state.nu, state.rudder_rad, state.stern_plane_rad, state.rpm;
+  return x;
+}
+
+PlantState fromVector(const PlantVector& x) noexcept {
+  PlantState s;
+  s.eta = x.head<6>();
+  s.nu = x.segment<6>(6);
+  s.rudder_rad = x(12);
+  s.stern_plane_rad = x(13);
+  s.rpm = x(14);
+  return s;
+}
+
+PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,
+                               const ActuatorCommand& command, const Current& current) noexcept {
+  const Remus100Params& p = model.params;
+  const Vec6<double>& eta = state.eta;
+  const Vec6<double>& nu = state.nu;
+  const double phi = eta(3);
+  const double theta = eta(4);
+  const double psi = eta(5);
+
+  // Eq. 1: current in {b}, relative velocity, frame-rotation term of the current.
+  const double u_c = current.speed_mps * std::cos(current.direction_rad - psi);
+  const double v_c = current.speed_mps * std::sin(current.direction_rad - psi);
+  Vec6<double> nu_r = nu;
+  nu_r(0) -= u_c;
+  nu_r(1) -= v_c;
+  Vec6<double> a_c = Vec6<double>::Zero();
+  a_c(0) = nu(5) * v_c;
+  a_c(1) = -nu(5) * u_c;
+
+  // Eq. 2: angle of attack and speeds.
+  const double u_r = nu_r(0);
+  const double v_r = nu_r(1);
+  const double w_r = nu_r(2);
+  const double alpha = std::atan2(w_r, u_r);
+  const double speed = nu.head<3>().norm();
+  const double speed_r2 = nu_r.head<3>().squaredNorm();
+  const double speed_r = std::sqrt(speed_r2);
+
+  // Eq. 3: actuator states (and commands) clipped to their limits.
+  const double delta_r = clipSymmetric(state.rudder_rad, p.rudder_limit_rad);
+  const double delta_s = clipSymmetric(state.stern_plane_rad, p.stern_plane_limit_rad);
+  const double n_rpm = clipSymmetric(state.rpm, p.rpm_limit);
+
+  // Eq. 4: propeller thrust and torque (Allen, Vorus & Prestero 2000).
+  const double n_rps = n_rpm / 60.0;
+  const double d2 = p.propeller_diameter_m * p.propeller_diameter_m;
+  const double d4 = d2 * d2;
+  const double d5 = d4 * p.propeller_diameter_m;
+  const double n_abs_n = std::abs(n_rps) * n_rps;
+  double thrust_n = p.density_kgpm3 * d4 * p.kt0 * n_abs_n;
+  double torque_nm = p.density_kgpm3 * d5 * p.kq0 * n_abs_n;
+  if (n_rps > 0.0) {
+    const double advance = p.advance_speed_ratio * speed / p.propeller_diameter_m * std::abs(n_rps);
+    thrust_n += p.density_kgpm3 * d4 * (p.kt_max - p.kt0) / p.advance_ratio_max * advance;
+    torque_nm += p.density_kgpm3 * d5 * (p.kq_max - p.kq0) / p.advance_ratio_max * advance;
+  }
+
+  // Eq. 5: Coriolis, no Munk moment in the added-mass part.
+  Mat6<double> c_added = coriolisFromMass(model.mass_added, nu_r);
+  c_added(4, 0) = 0.0;
+  c_added(0, 4) = 0.0;
+  c_added(4, 2) = 0.0;
+  c_added(2, 4) = 0.0;
+  c_added(5, 0) = 0.0;
+  c_added(0, 5) = 0.0;
+  c_added(5, 1) = 0.0;
+  c_added(1, 5) = 0.0;
+  const Mat6<double> coriolis = coriolisFromMass(model.mass_rigid_body, nu_r) + c_added;
+
+  // Eq. 6: linear damping, surge and sway fading with speed.
+  Vec6<double> damping = model.linear_damping;
+  const double fade = std::exp(-kSurgeSwayDampingDecay * speed_r);
+  damping(0) *= fade;
+  damping(1) *= fade;
+
+  // Eq. 7: hull lift and drag.
+  const double dyn_pressure_area = 0.5 * p.density_kgpm3 * speed_r2 * model.hull_area_m2;
+  const double cl = model.hull_lift_slope * alpha;
+  const double cd = model.hull_zero_lift_drag +
+                    cl * cl / (kPi * kHullSpanEfficiency * model.hull_aspect_ratio);
+  const double drag_n = dyn_pressure_area * cd;
+  const double lift_n = dyn_pressure_area * cl;
+  const double ca = std::cos(alpha);
+  const double sa = std::sin(alpha);
+
+  // Eq. 8: cross-flow drag by strip theory.
+  const double strip_dx = p.length_m / double(kCrossFlowStrips - 1);
+  const double strip_coeff =
+      0.5 * p.density_kgpm3 * p.diameter_m * p.crossflow_drag_coefficient * strip_dx;
+  double crossflow_y = 0.0;
+  double crossflow_n = 0.0;
+  for (int i = 0; i < kCrossFlowStrips; ++i) {
+    const double x_i = -0.5 * p.length_m + double(i) * strip_dx;
+    const double v_i = v_r + x_i * nu(5);
+    const double u_cf = std::abs(v_i) * v_i;
+    crossflow_y -= strip_coeff * u_cf;
+    crossflow_n -= strip_coeff * x_i * u_cf;
+  }
+
+  // Eq. 9: restoring forces.
+  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n, p.cg_body_m, p.cb_body_m, phi, theta);
+
+  // Eq. 10: fin forces.
+  const double fin_area = 2.0 * p.fin_area_m2;
+  const double q_h = 0.5 * p.density_kgpm3 * (u_r * u_r + v_r * v_r) * fin_area;
+  const double q_v = 0.5 * p.density_kgpm3 * (u_r * u_r + w_r * w_r) * fin_area;
+  const double x_rudder = -q_h * p.rudder_lift_slope * delta_r * delta_r;
+  const double x_stern = -q_v * p.stern_plane_lift_slope * delta_s * delta_s;
+  const double y_rudder = -q_h * p.rudder_lift_slope * delta_r;
+  const double z_stern = -q_v * p.stern_plane_lift_slope * delta_s;
+
+  // Eq. 11, 7, 8: generalised forces.
+  Vec6<double> tau;
+  tau << (1.0 - p.thrust_deduction) * thrust_n + x_rudder + x_stern + (-ca * drag_n + sa * lift_n),
+      y_rudder + crossflow_y, z_stern + (-sa * drag_n - ca * lift_n), kPropellerTorqueScale * torque_nm,
+      -model.fin_position_x_m * z_stern, model.fin_position_x_m * y_rudder + crossflow_n;
+
+  // Eq. 12: acceleration.
+  const Vec6<double> forces =
+      tau - coriolis * nu_r - (damping.asDiagonal() * nu_r) - g;
+  PlantStateRate rate;
+  rate.nu = a_c + model.mass_inverse * forces;
+
+  // Eq. 13: actuator lags (commands clipped as the states are).
+  rate.rudder_rad =
+      (clipSymmetric(command.rudder_rad, p.rudder_limit_rad) - delta_r) / p.fin_time_constant_s;
+  rate.stern_plane_rad = (clipSymmetric(command.stern_plane_rad, p.stern_plane_limit_rad) - delta_s) /
+                         p.fin_time_constant_s;
+  rate.rpm = (clipSymmetric(command.rpm, p.rpm_limit) - n_rpm) / p.propeller_time_constant_s;
+
+  // Kinematics η̇ = J(η) ν (Fossen 2021, ch. 2).
+  const double sp = std::sin(phi);
+  const double cp = std::cos(phi);
+  const double st = std::sin(theta);
+  const double ct = std::cos(theta);
+  const Mat3<double> ned_R_body = rotZyx(phi, theta, psi);
+  rate.eta.head<3>() = ned_R_body * nu.head<3>();
+  const double tt = st / ct;
+  rate.eta(3) = nu(3) + sp * tt * nu(4) + cp * tt * nu(5);
+  rate.eta(4) = cp * nu(4) - sp * nu(5);
+  rate.eta(5) = (sp * nu(4) + cp * nu(5)) / ct;
+  return rate;
+}
+
+}  // namespace auvlos::sim
