@@ -1,0 +1,43 @@
+/// @file
+/// The CSV log of a run: header with units in the column names, one row per logged tick,
+/// numbers formatted deterministically (`std::to_chars`, 9 significant digits, C locale
+/// independent), so the same scenario and seed give a byte-identical file. Written through
+/// `AtomicFile`: the log exists only once the run is complete.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "auvlos/sim/log/atomic_file.hpp"
+#include "auvlos/sim/log/sample.hpp"
+
+namespace auvlos::sim {
+
+/// The column names, in order.
+inline constexpr std::array<const char*, 28> kCsvColumns{
+    "t_s",         "x_m",         "y_m",          "z_m",          "phi_rad",         "theta_rad",
+    "psi_rad",     "u_mps",       "v_mps",        "w_mps",        "p_radps",         "q_radps",
+    "r_radps",     "delta_r_rad", "delta_s_rad",  "n_rpm",        "delta_r_cmd_rad", "delta_s_cmd_rad",
+    "n_cmd_rpm",   "psi_d_rad",   "theta_d_rad",  "u_d_mps",      "segment",         "x_e_m",
+    "y_e_m",       "z_e_m",       "V_e_m2",       "status"};
+
+/// Append `value` with 9 significant digits ("%.9g"-like, shortest of fixed/scientific).
+void appendNumber(std::string& out, double value);
+
+class CsvLog {
+ public:
+  /// Start `<path>.tmp` and write the header.
+  explicit CsvLog(const std::string& path);
+  void write(const TickSample& s);
+  /// Complete the log: rename it over `path`.
+  void commit() { file_.commit(); }
+  /// Drop the partial log (also what the destructor does without `commit()`).
+  void discard() noexcept { file_.discard(); }
+  const std::string& path() const { return file_.path(); }
+
+ private:
+  AtomicFile file_;
+  std::string line_;  ///< reused row buffer
+};
+
+}  // namespace auvlos::sim

@@ -1,0 +1,25 @@
+/// @file
+/// One logged tick of a closed-loop run: plant state, actuators, commands, guidance outputs.
+#pragma once
+
+#include "auvlos/types.hpp"
+
+namespace auvlos::sim {
+
+/// What the CSV log holds per row (columns in `kCsvColumns`, same order).
+struct TickSample {
+  double t_s{0.0};                                ///< simulated time [s]
+  Vec6<double> eta{Vec6<double>::Zero()};         ///< x, y, z [m] (NED), phi, theta, psi [rad]
+  Vec6<double> nu{Vec6<double>::Zero()};          ///< u, v, w [m/s], p, q, r [rad/s] (body)
+  Vec3<double> actuators{Vec3<double>::Zero()};   ///< delta_r, delta_s [rad], n [rpm] (states)
+  Vec3<double> commands{Vec3<double>::Zero()};    ///< delta_r, delta_s [rad], n [rpm] (commanded)
+  double psi_d_rad{0.0};                          ///< heading command [rad]
+  double theta_d_rad{0.0};                        ///< pitch command [rad]
+  double u_d_mps{0.0};                            ///< speed command [m/s]
+  int segment{0};                                 ///< active segment index (from waypoint k to k+1)
+  Vec3<double> track_error_m{Vec3<double>::Zero()};  ///< x_e, y_e, z_e in the path frame [m]
+  double v_e_m2{0.0};                             ///< V_e = (y_e^2 + z_e^2) / 2 [m^2]
+  const char* status{"ok"};                       ///< guidance status name
+};
+
+}  // namespace auvlos::sim

@@ -1,0 +1,62 @@
+/// @file
+/// The end-of-run summary of `auvsim`: printed, and written as JSON (keys documented in
+/// docs/scenario-format.md, "Summary").
+///
+/// Capture: the run is captured at the first tick where |y_e| < guidance.capture_m and
+/// |z_e| < guidance.capture_m (path-frame errors of the active segment). The track statistics
+/// cover the ticks from capture until the mission ends; before capture they are not counted
+/// (an uncaptured run reports them as null).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+namespace auvlos::sim {
+
+/// RMS and maximum of |error| over the ticks it is given.
+class TrackStats {
+ public:
+  void add(double error_m) {
+    sum_sq_ += error_m * error_m;
+    max_ = std::fabs(error_m) > max_ ? std::fabs(error_m) : max_;
+    ++count_;
+  }
+  std::size_t count() const { return count_; }
+  /// RMS [m]; NaN without samples.
+  double rms() const { return count_ == 0 ? std::nan("") : std::sqrt(sum_sq_ / static_cast<double>(count_)); }
+  /// Largest |error| [m]; NaN without samples.
+  double max() const { return count_ == 0 ? std::nan("") : max_; }
+
+ private:
+  double sum_sq_{0.0};    ///< sum of squares [m^2]
+  double max_{0.0};       ///< largest |error| [m]
+  std::size_t count_{0};  ///< samples
+};
+
+struct Summary {
+  std::string scenario;                 ///< scenario name
+  std::string status;                   ///< mission status (see MissionStatus)
+  bool reached{false};                  ///< mission completed
+  int waypoints_reached{0};             ///< leg end points reached (waypoints after the first)
+  int waypoints_total{0};               ///< leg end points (number of waypoints - 1)
+  double sim_time_s{0.0};               ///< simulated time [s]
+  double path_length_m{0.0};            ///< distance travelled [m]
+  bool captured{false};                 ///< the capture condition was met
+  double capture_time_s{std::nan("")};  ///< time of capture [s]
+  double cross_track_rms_m{std::nan("")};     ///< RMS of y_e after capture [m]
+  double cross_track_max_m{std::nan("")};     ///< max |y_e| after capture [m]
+  double vertical_track_rms_m{std::nan("")};  ///< RMS of z_e after capture [m]
+  double vertical_track_max_m{std::nan("")};  ///< max |z_e| after capture [m]
+  double final_position_error_m{std::nan("")};  ///< distance from the end point at the end [m]
+  double wall_time_s{0.0};              ///< wall-clock time of the simulation loop [s]
+  double real_time_factor{0.0};         ///< sim_time_s / wall_time_s
+  int exit_code{0};                     ///< 0 completed, 1 failed
+};
+
+/// The summary as a JSON object (one key per line, non-finite numbers as null).
+std::string toJson(const Summary& s);
+/// The summary as a few human-readable lines.
+std::string toText(const Summary& s);
+
+}  // namespace auvlos::sim

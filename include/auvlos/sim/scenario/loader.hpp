@@ -1,0 +1,56 @@
+/// @file
+/// Strict YAML loading of a `Scenario` (yaml-cpp), with command-line overrides.
+///
+/// One schema table (see `scenarioKeys()`) lists every key with its type, unit, default,
+/// range and meaning; one walker applies it to the YAML tree. Anything the table does not
+/// know, any wrong type, missing required value or value out of range, and the cross-key
+/// checks (one path source, no degenerate waypoint segment, acceptance radius shorter than
+/// every segment) raise one `ScenarioError` whose message reads
+/// `FILE:LINE: key 'guidance.lookahead_m': must be > 0 (got -3)`.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "auvlos/sim/scenario/scenario.hpp"
+
+namespace auvlos::sim {
+
+/// The one error the loader throws; `what()` is the complete, user-facing message.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Minimum distance between consecutive waypoints accepted in a scenario [m].
+inline constexpr double kScenarioMinSegment_m = 1.0;
+
+/// Documentation row of one schema key (the docs table is printed from these).
+struct KeyDoc {
+  std::string key;      ///< full dotted key, e.g. "guidance.lookahead_m"
+  std::string type;     ///< "number", "integer", "bool", "string", "one of a|b", "[x, y, z]", ...
+  std::string unit;     ///< SI unit as written in the file ("deg" for *_deg keys), or "-"
+  std::string def;      ///< default as it would be written in the file
+  std::string range;    ///< accepted values, e.g. "> 0", "[0, 90]"
+  std::string meaning;  ///< one sentence
+};
+
+/// Every key of the scenario format, in the order of the docs table.
+std::vector<KeyDoc> scenarioKeys();
+
+/// The docs table (Markdown) printed from `scenarioKeys()`.
+std::string scenarioKeysMarkdown();
+
+/// Load and validate a scenario file.
+/// @param path YAML file
+/// @param overrides `key=value` strings (from `--set`), applied in order to the YAML tree
+///        before validation; values are YAML scalars or flow sequences/maps
+/// @throws ScenarioError naming file, line and full dotted key
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from YAML text (`origin` names it in messages).
+Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,
+                                const std::vector<std::string>& overrides = {});
+
+}  // namespace auvlos::sim

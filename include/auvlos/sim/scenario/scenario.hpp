@@ -1,0 +1,173 @@
+/// @file
+/// The simulator's scenario: everything one `auvsim` run needs, as plain host-side values.
+///
+/// A `Scenario` is what `loadScenario()` makes of a YAML file (see docs/scenario-format.md).
+/// Every member has the documented default as its initialiser, so a default-constructed
+/// `Scenario` is the table of defaults. Angles are stored in radians (`*_rad`); the file
+/// spells them in degrees (`*_deg`) and the loader converts at the edge. Positions are NED
+/// [m] (z = depth, down positive).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "auvlos/guidance/los_guidance.hpp"
+#include "auvlos/sim/plant/current.hpp"
+#include "auvlos/sim/plant/plant.hpp"
+#include "auvlos/sim/plant/remus100.hpp"
+#include "auvlos/types.hpp"
+
+namespace auvlos::sim {
+
+/// Where the reference path comes from (exactly one per scenario).
+enum class PathSource : std::uint8_t {
+  kWaypoints,  ///< `waypoints:` list flown by LOS guidance
+  kPlanner,    ///< `planner:` potential-field plan from start to goal, flown by LOS guidance
+  kPathField,  ///< `path_field:` a line/orbit vector field commands the course directly
+};
+
+enum class GuidanceLaw : std::uint8_t { kLos, kIlos, kAlos };
+enum class HeadingLaw : std::uint8_t { kSmc, kLqr };
+enum class FieldShape : std::uint8_t { kLine, kOrbit };
+
+/// One waypoint of `waypoints:`.
+struct ScenarioWaypoint {
+  Vec3<double> pos_ned_m{Vec3<double>::Zero()};  ///< position, NED [m]
+  double speed_mps{0.0};                         ///< speed on the leg ending here; 0 = `speed_mps` [m/s]
+};
+
+/// A spherical (3-D) or cylindrical (2-D, given as [x, y]) obstacle of `planner.obstacles`.
+struct ScenarioObstacle {
+  Vec3<double> center_ned_m{Vec3<double>::Zero()};  ///< centre, NED [m]
+  double radius_m{1.0};                             ///< radius [m]
+};
+
+struct VehicleConfig {
+  std::string model{"remus100"};  ///< plant model name (only "remus100")
+  Remus100Params params{};        ///< the model's constants; the file may override a few
+};
+
+struct InitialConfig {
+  Vec3<double> pos_ned_m{Vec3<double>::Zero()};  ///< start position, NED [m]
+  double heading_rad{0.0};                       ///< start heading psi [rad]
+  double pitch_rad{0.0};                         ///< start pitch theta, > 0 nose up [rad]
+  double speed_mps{0.0};                         ///< start surge speed u [m/s]
+};
+
+struct PlannerConfig {
+  bool has_start{false};                          ///< false: start at `initial.position_ned_m`
+  Vec3<double> start_ned_m{Vec3<double>::Zero()}; ///< plan start, NED [m]
+  Vec3<double> goal_ned_m{Vec3<double>::Zero()};  ///< plan goal, NED [m] (required)
+  std::vector<ScenarioObstacle> obstacles;        ///< obstacles
+  double attractive_gain{1.0};                    ///< zeta of U_att [1/s or N/m]
+  double conic_distance_m{50.0};                  ///< d*: quadratic inside, conic outside [m]
+  double repulsive_gain{5000.0};                  ///< eta of U_rep [m^3]
+  double influence_m{30.0};                       ///< rho0: obstacle influence distance from its surface [m]
+  double step_m{1.0};                             ///< streamline integration step ds [m]
+  double waypoint_spacing_m{40.0};                ///< decimation of the streamline into waypoints [m]
+  double goal_tolerance_m{2.0};                   ///< the plan ends this close to the goal [m]
+  double min_force{1e-3};                         ///< |F| below this away from the goal is a local minimum
+  int max_steps{5000};                            ///< streamline step budget
+};
+
+struct PathFieldConfig {
+  FieldShape shape{FieldShape::kLine};            ///< line or orbit (required)
+  Vec3<double> origin_ned_m{Vec3<double>::Zero()};///< line: a point on it; orbit: centre, NED [m]
+  double course_rad{0.0};                         ///< line: its course chi_q [rad]
+  double radius_m{50.0};                          ///< orbit radius rho [m]
+  bool clockwise{true};                           ///< orbit direction seen from above
+  double chi_inf_rad{1.0471975511965976};         ///< line: approach angle far from it [rad]
+  double k{0.05};                                 ///< convergence gain [1/m] (line) or [-] (orbit)
+  double depth_m{0.0};                            ///< depth held while following [m]
+  double length_m{400.0};                         ///< mission ends after this along-path distance [m]
+};
+
+/// Guidance: the core LOS parameters (defaults are the core's) plus the law of both axes.
+struct GuidanceConfig {
+  GuidanceLaw law{GuidanceLaw::kLos};  ///< law of both axes (horizontal and vertical)
+  LosParams<double> los{};             ///< look-ahead, modes, gains, switching, monitor limits
+  double capture_m{2.0};               ///< |y_e| and |z_e| below this count as captured [m]
+};
+
+/// Sliding-mode gains of one axis (heading or pitch), as in the core controllers.
+struct SmcGains {
+  double lambda_radps{0.1};          ///< error-dynamics bandwidth lambda [1/s]
+  double damping_gain{0.5};          ///< linear gain K_d on s [-]
+  double switching_gain_radps{0.05}; ///< switching gain K_sigma [rad/s]
+  double boundary_layer_radps{0.1};  ///< boundary-layer thickness phi [rad/s]
+};
+
+struct HeadingControlConfig {
+  HeadingLaw law{HeadingLaw::kSmc};
+  double nomoto_gain_1ps{0.25};       ///< Nomoto gain K [1/s]
+  double nomoto_time_constant_s{1.0}; ///< Nomoto time constant T [s]
+  SmcGains smc{0.1, 0.5, 0.05, 0.1};
+};
+
+struct PitchControlConfig {
+  double pitch_gain_1ps{0.6};          ///< nose-down rate per stern-plane angle K_theta [1/s]
+  double pitch_time_constant_s{0.69};  ///< T_theta [s]
+  SmcGains smc{0.4, 0.5, 0.05, 0.1};
+};
+
+struct DepthControlConfig {
+  double look_ahead_m{10.0};                    ///< depth error giving 45 deg before the limit [m]
+  double max_pitch_rad{0.3490658503988659};     ///< outer-loop pitch limit [rad]
+};
+
+struct SpeedControlConfig {
+  double feedforward_slope_rpm_per_mps{594.52};  ///< steady-state map slope a [rpm/(m/s)]
+  double feedforward_offset_rpm{5.48};           ///< steady-state map offset b [rpm]
+  double kp_rpm_per_mps{200.0};                  ///< proportional gain [rpm/(m/s)]
+  double ki_rpm_per_m{20.0};                     ///< integral gain [rpm/m]
+};
+
+struct ControlConfig {
+  HeadingControlConfig heading{};
+  PitchControlConfig pitch{};
+  DepthControlConfig depth{};
+  SpeedControlConfig speed{};
+};
+
+struct SimConfig {
+  double dt_s{0.02};               ///< control and plant step [s]
+  double t_max_s{600.0};           ///< time limit [s]
+  double log_rate_hz{10.0};        ///< CSV rows per simulated second [Hz]
+  Integrator integrator{Integrator::kRk4};  ///< plant integrator (plant.hpp)
+  std::uint32_t seed{1};           ///< RNG seed (current variation)
+};
+
+struct OutputsConfig {
+  std::string dir;           ///< output folder; empty = out/<scenario name>
+  bool csv{true};            ///< write log.csv
+  bool summary_json{true};   ///< write summary.json
+  bool plots{true};          ///< run the plot hook after the run
+};
+
+/// A whole scenario. Defaults are the documented ones (docs/scenario-format.md).
+struct Scenario {
+  std::string name;                          ///< defaults to the file's stem
+  std::string description;                   ///< free text
+  std::string source_file;                   ///< the file it was loaded from (set by the loader)
+  VehicleConfig vehicle{};
+  InitialConfig initial{};
+  PathSource path_source{PathSource::kWaypoints};
+  std::vector<ScenarioWaypoint> waypoints;   ///< for kWaypoints
+  PlannerConfig planner{};                   ///< for kPlanner
+  PathFieldConfig path_field{};              ///< for kPathField
+  double speed_mps{1.3};                     ///< desired surge speed u_d [m/s]
+  GuidanceConfig guidance{};
+  ControlConfig control{};
+  CurrentModelParams current{};             ///< mean current and its variation (seed: sim.seed)
+  SimConfig sim{};
+  OutputsConfig outputs{};
+};
+
+const char* toString(PathSource v) noexcept;
+const char* toString(GuidanceLaw v) noexcept;
+const char* toString(HeadingLaw v) noexcept;
+const char* toString(Integrator v) noexcept;
+const char* toString(FieldShape v) noexcept;
+
+}  // namespace auvlos::sim

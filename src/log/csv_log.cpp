@@ -1,0 +1,62 @@
+/// @file
+/// CsvLog: header, rows, deterministic number formatting.
+#include "auvlos/sim/log/csv_log.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace auvlos::sim {
+
+void appendNumber(std::string& out, double value) {
+  if (value == 0.0) {
+    out += '0';  // also folds -0 into 0
+    return;
+  }
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 9);
+  out.append(buf, res.ptr);
+}
+
+CsvLog::CsvLog(const std::string& path) : file_(path) {
+  std::string header;
+  for (const char* name : kCsvColumns) {
+    header += header.empty() ? "" : ",";
+    header += name;
+  }
+  file_.stream() << header << '\n';
+}
+
+void CsvLog::write(const TickSample& s) {
+  line_.clear();
+  const auto num = [this](double v) {
+    appendNumber(line_, v);
+    line_ += ',';
+  };
+  num(s.t_s);
+  for (int i = 0; i < 6; ++i) {
+    num(s.eta[i]);
+  }
+  for (int i = 0; i < 6; ++i) {
+    num(s.nu[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    num(s.actuators[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    num(s.commands[i]);
+  }
+  num(s.psi_d_rad);
+  num(s.theta_d_rad);
+  num(s.u_d_mps);
+  line_ += std::to_string(s.segment);
+  line_ += ',';
+  for (int i = 0; i < 3; ++i) {
+    num(s.track_error_m[i]);
+  }
+  num(s.v_e_m2);
+  line_ += s.status;
+  line_ += '\n';
+  file_.stream() << line_;
+}
+
+}  // namespace auvlos::sim

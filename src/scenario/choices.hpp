@@ -1,0 +1,71 @@
+/// @file
+/// The spelling of every scenario enum in the YAML file: one table per enum, shared by
+/// the loader (parsing, docs) and `toString`.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "auvlos/sim/scenario/scenario.hpp"
+
+namespace auvlos::sim::detail {
+
+template <class E>
+using Choices = std::vector<std::pair<const char*, E>>;
+
+template <class E>
+const Choices<E>& choices();
+
+template <>
+inline const Choices<GuidanceLaw>& choices<GuidanceLaw>() {
+  static const Choices<GuidanceLaw> c{
+      {"los", GuidanceLaw::kLos}, {"ilos", GuidanceLaw::kIlos}, {"alos", GuidanceLaw::kAlos}};
+  return c;
+}
+template <>
+inline const Choices<VerticalMode>& choices<VerticalMode>() {
+  static const Choices<VerticalMode> c{{"coupled", VerticalMode::kCoupled},
+                                       {"decoupled", VerticalMode::kDecoupled}};
+  return c;
+}
+template <>
+inline const Choices<SwitchRule>& choices<SwitchRule>() {
+  static const Choices<SwitchRule> c{{"along_track", SwitchRule::kAlongTrackFraction},
+                                     {"radius", SwitchRule::kAlongTrackDistance},
+                                     {"sphere", SwitchRule::kAcceptanceSphere}};
+  return c;
+}
+template <>
+inline const Choices<HeadingLaw>& choices<HeadingLaw>() {
+  static const Choices<HeadingLaw> c{{"smc", HeadingLaw::kSmc}, {"lqr", HeadingLaw::kLqr}};
+  return c;
+}
+template <>
+inline const Choices<Integrator>& choices<Integrator>() {
+  static const Choices<Integrator> c{{"rk4", Integrator::kRk4}, {"dopri5", Integrator::kDopri5}};
+  return c;
+}
+template <>
+inline const Choices<FieldShape>& choices<FieldShape>() {
+  static const Choices<FieldShape> c{{"line", FieldShape::kLine}, {"orbit", FieldShape::kOrbit}};
+  return c;
+}
+template <>
+inline const Choices<PathSource>& choices<PathSource>() {
+  static const Choices<PathSource> c{{"waypoints", PathSource::kWaypoints},
+                                     {"planner", PathSource::kPlanner},
+                                     {"path_field", PathSource::kPathField}};
+  return c;
+}
+
+template <class E>
+const char* nameOf(E value) noexcept {
+  for (const auto& [name, v] : choices<E>()) {
+    if (v == value) {
+      return name;
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace auvlos::sim::detail

@@ -1,0 +1,837 @@
+/// @file
+/// Schema-driven scenario loader: one table of keys (`schema()`), one walker (`Walker`),
+/// then the checks that involve several keys (`checkCrossKeys`).
+#include "auvlos/sim/scenario/loader.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "choices.hpp"
+
+namespace auvlos::sim {
+
+const char* toString(PathSource v) noexcept { return detail::nameOf(v); }
+const char* toString(GuidanceLaw v) noexcept { return detail::nameOf(v); }
+const char* toString(HeadingLaw v) noexcept { return detail::nameOf(v); }
+const char* toString(Integrator v) noexcept { return detail::nameOf(v); }
+const char* toString(FieldShape v) noexcept { return detail::nameOf(v); }
+
+namespace {
+
+using YAML::Node;
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string formatVec(const Vec3<double>& v) {
+  return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
+}
+
+/// What the user wrote, for "(got ...)" in messages.
+std::string shown(const Node& n) {
+  if (!n || n.IsNull()) {
+    return "nothing";
+  }
+  if (n.IsScalar()) {
+    return n.Scalar();
+  }
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.c_str();
+}
+
+int nodeLine(const Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+/// Where keys came from, and the one way to fail.
+class Context {
+ public:
+  Context(std::string origin, std::map<std::string, std::string> overrides)
+      : origin_(std::move(origin)), overrides_(std::move(overrides)) {}
+
+  void note(const std::string& key, const Node& n) {
+    const int line = nodeLine(n);
+    if (line > 0) {
+      lines_.emplace(key, line);
+    }
+    seen_.insert(key);
+  }
+  bool seen(const std::string& key) const { return seen_.count(key) != 0; }
+
+  /// Line of `key`, else of its closest enclosing key, else 1.
+  int lineOf(std::string key) const {
+    for (;;) {
+      if (auto it = lines_.find(key); it != lines_.end()) {
+        return it->second;
+      }
+      const auto cut = key.find_last_of(".[");
+      if (cut == std::string::npos) {
+        return 1;
+      }
+      key.erase(cut);
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& key, int line, const std::string& what) const {
+    throw ScenarioError(where(key, line) + "key '" + key + "': " + what);
+  }
+  [[noreturn]] void fail(const std::string& key, const Node& n, const std::string& what) const {
+    fail(key, nodeLine(n) > 0 ? nodeLine(n) : lineOf(key), what);
+  }
+  [[noreturn]] void failAt(const std::string& key, const std::string& what) const {
+    fail(key, lineOf(key), what);
+  }
+
+ private:
+  std::string where(const std::string& key, int line) const {
+    for (const auto& [okey, text] : overrides_) {
+      if (key == okey || key.rfind(okey + ".", 0) == 0 || key.rfind(okey + "[", 0) == 0) {
+        return origin_ + ": --set " + text + ": ";
+      }
+    }
+    return origin_ + ":" + std::to_string(line) + ": ";
+  }
+
+  std::string origin_;
+  std::map<std::string, std::string> overrides_;  // overridden key -> "key=value"
+  std::map<std::string, int> lines_;              // full key -> 1-based line
+  std::set<std::string> seen_;                    // keys present in the tree
+};
+
+// --- value parsers -----------------------------------------------------------------------
+
+/// Accepted interval of a number, and its wording.
+struct Range {
+  double lo{-std::numeric_limits<double>::infinity()};
+  double hi{std::numeric_limits<double>::infinity()};
+  bool lo_open{false};
+  bool hi_open{false};
+
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    const bool has_lo = std::isfinite(lo);
+    const bool has_hi = std::isfinite(hi);
+    if (has_lo && has_hi) {
+      return std::string(lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
+             (hi_open ? ")" : "]");
+    }
+    if (has_lo) {
+      return std::string(lo_open ? "> " : ">= ") + formatNumber(lo);
+    }
+    if (has_hi) {
+      return std::string(hi_open ? "< " : "<= ") + formatNumber(hi);
+    }
+    return "any";
+  }
+};
+
+Range positive() { return Range{0.0, std::numeric_limits<double>::infinity(), true, false}; }
+Range nonNegative() { return Range{0.0, std::numeric_limits<double>::infinity(), false, false}; }
+Range any() { return Range{}; }
+Range closed(double lo, double hi) { return Range{lo, hi, false, false}; }
+Range openClosed(double lo, double hi) { return Range{lo, hi, true, false}; }
+
+double parseNumber(const Node& n, const std::string& key, const Context& ctx, const Range& range) {
+  if (!n.IsScalar()) {
+    ctx.fail(key, n, "must be a number (got " + shown(n) + ")");
+  }
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(n, v)) {
+    ctx.fail(key, n, "must be a number (got '" + n.Scalar() + "')");
+  }
+  if (!std::isfinite(v)) {
+    ctx.fail(key, n, "must be finite (got " + n.Scalar() + ")");
+  }
+  if (!range.contains(v)) {
+    ctx.fail(key, n, "must be " + range.text() + " (got " + n.Scalar() + ")");
+  }
+  return v;
+}
+
+long long parseInteger(const Node& n, const std::string& key, const Context& ctx,
+                       const Range& range) {
+  const double v = parseNumber(n, key, ctx, any());
+  if (v != std::floor(v) || std::fabs(v) > 9.0e15) {
+    ctx.fail(key, n, "must be an integer (got " + n.Scalar() + ")");
+  }
+  if (!range.contains(v)) {
+    ctx.fail(key, n, "must be " + range.text() + " (got " + n.Scalar() + ")");
+  }
+  return static_cast<long long>(v);
+}
+
+bool parseBool(const Node& n, const std::string& key, const Context& ctx) {
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+    ctx.fail(key, n, "must be true or false (got " + shown(n) + ")");
+  }
+  return v;
+}
+
+std::string parseString(const Node& n, const std::string& key, const Context& ctx) {
+  if (!n.IsScalar()) {
+    ctx.fail(key, n, "must be a string (got " + shown(n) + ")");
+  }
+  return n.Scalar();
+}
+
+Vec3<double> parseVec3(const Node& n, const std::string& key, Context& ctx) {
+  if (!n.IsSequence() || n.size() != 3) {
+    ctx.fail(key, n, "must be a list of 3 numbers [x, y, z] (got " + shown(n) + ")");
+  }
+  Vec3<double> v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string ikey = key + "[" + std::to_string(i) + "]";
+    ctx.note(ikey, n[i]);
+    v[static_cast<Eigen::Index>(i)] = parseNumber(n[i], ikey, ctx, any());
+  }
+  return v;
+}
+
+template <class E>
+std::string choiceText() {
+  std::string text;
+  for (const auto& [name, v] : detail::choices<E>()) {
+    text += (text.empty() ? "" : "|") + std::string(name);
+  }
+  return text;
+}
+
+template <class E>
+E parseChoice(const Node& n, const std::string& key, const Context& ctx) {
+  if (n.IsScalar()) {
+    for (const auto& [name, v] : detail::choices<E>()) {
+      if (n.Scalar() == name) {
+        return v;
+      }
+    }
+  }
+  ctx.fail(key, n, "must be one of " + choiceText<E>() + " (got " + shown(n) + ")");
+}
+
+/// Parse the map items of a list element against its own little key table.
+void checkItemKeys(const Node& n, const std::string& key, Context& ctx,
+                   const std::set<std::string>& allowed, const std::set<std::string>& required) {
+  std::set<std::string> present;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.Scalar();
+    const std::string ikey = key + "." + name;
+    if (allowed.count(name) == 0) {
+      ctx.fail(ikey, kv.first, "unknown key");
+    }
+    if (!present.insert(name).second) {
+      ctx.fail(ikey, kv.first, "duplicate key");
+    }
+    ctx.note(ikey, kv.second);
+  }
+  for (const auto& name : required) {
+    if (present.count(name) == 0) {
+      ctx.fail(key + "." + name, n, "missing required value");
+    }
+  }
+}
+
+/// A YAML list, each item parsed by `item(node, "key[i]", ctx)`.
+template <class T, class ItemParser>
+std::vector<T> parseList(const Node& n, const std::string& key, Context& ctx, const char* what, ItemParser item) {
+  if (!n.IsSequence()) {
+    ctx.fail(key, n, std::string("must be a list of ") + what + " (got " + shown(n) + ")");
+  }
+  std::vector<T> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string ikey = key + "[" + std::to_string(i) + "]";
+    ctx.note(ikey, n[i]);
+    out.push_back(item(n[i], ikey, ctx));
+  }
+  return out;
+}
+
+ScenarioWaypoint parseWaypoint(const Node& item, const std::string& key, Context& ctx) {
+  ScenarioWaypoint wp;
+  if (!item.IsMap()) {
+    wp.pos_ned_m = parseVec3(item, key, ctx);
+    return wp;
+  }
+  checkItemKeys(item, key, ctx, {"pos", "speed_mps"}, {"pos"});
+  wp.pos_ned_m = parseVec3(item["pos"], key + ".pos", ctx);
+  if (item["speed_mps"]) {
+    wp.speed_mps = parseNumber(item["speed_mps"], key + ".speed_mps", ctx, openClosed(0.0, 5.0));
+  }
+  return wp;
+}
+
+ScenarioObstacle parseObstacle(const Node& item, const std::string& key, Context& ctx) {
+  if (!item.IsMap()) {
+    ctx.fail(key, item, "must be a map {center: [x, y, z], radius_m: r} (got " + shown(item) + ")");
+  }
+  checkItemKeys(item, key, ctx, {"center", "radius_m"}, {"center", "radius_m"});
+  ScenarioObstacle ob;
+  ob.center_ned_m = parseVec3(item["center"], key + ".center", ctx);
+  ob.radius_m = parseNumber(item["radius_m"], key + ".radius_m", ctx, positive());
+  return ob;
+}
+
+// --- the schema ----------------------------------------------------------------------------
+
+template <class T>
+using Ref = std::function<T&(Scenario&)>;
+using Parse = std::function<void(const Node&, const std::string&, Scenario&, Context&)>;
+
+/// One key of the format: its documentation row, whether it is required once its section is
+/// present, and the routine that parses and stores its value.
+struct Entry {
+  KeyDoc doc;
+  bool required{false};
+  Parse parse;
+};
+
+Scenario& defaults() {
+  static Scenario d;
+  return d;
+}
+
+Entry number(std::string key, std::string unit, Range range, Ref<double> ref, std::string meaning) {
+  KeyDoc doc{key, "number", std::move(unit), formatNumber(ref(defaults())), range.text(), std::move(meaning)};
+  return {doc, false, [range, ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            ref(s) = parseNumber(n, k, c, range);
+          }};
+}
+
+/// A `*_deg` key stored in radians.
+Entry degrees(std::string key, Range range_deg, Ref<double> ref_rad, std::string meaning) {
+  KeyDoc doc{key, "number", "deg", formatNumber(radToDeg(ref_rad(defaults()))), range_deg.text(),
+             std::move(meaning)};
+  return {doc, false, [range_deg, ref_rad](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            ref_rad(s) = degToRad(parseNumber(n, k, c, range_deg));
+          }};
+}
+
+Entry boolean(std::string key, Ref<bool> ref, std::string meaning) {
+  KeyDoc doc{key, "bool", "-", ref(defaults()) ? "true" : "false", "true, false", std::move(meaning)};
+  return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            ref(s) = parseBool(n, k, c);
+          }};
+}
+
+Entry text(std::string key, std::string def, Ref<std::string> ref, std::string meaning) {
+  KeyDoc doc{key, "string", "-", std::move(def), "any", std::move(meaning)};
+  return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            ref(s) = parseString(n, k, c);
+          }};
+}
+
+Entry vec3(std::string key, Ref<Vec3<double>> ref, std::string meaning) {
+  KeyDoc doc{key, "[x, y, z]", "m", formatVec(ref(defaults())), "finite", std::move(meaning)};
+  return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            ref(s) = parseVec3(n, k, c);
+          }};
+}
+
+template <class E>
+Entry choice(std::string key, Ref<E> ref, std::string meaning) {
+  KeyDoc doc{key, "one of " + choiceText<E>(), "-", detail::nameOf(ref(defaults())), choiceText<E>(),
+             std::move(meaning)};
+  return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            ref(s) = parseChoice<E>(n, k, c);
+          }};
+}
+
+Entry required(Entry e) {
+  e.required = true;
+  e.doc.def = "required";
+  return e;
+}
+
+Entry withDefaultText(Entry e, std::string def) {
+  e.doc.def = std::move(def);
+  return e;
+}
+
+/// The four keys of a sliding-mode block under `prefix`.
+void smcKeys(std::vector<Entry>& t, const std::string& prefix, Ref<SmcGains> gains, const std::string& axis) {
+  const auto field = [gains](double SmcGains::*m) -> Ref<double> {
+    return [gains, m](Scenario& s) -> double& { return gains(s).*m; };
+  };
+  t.push_back(number(prefix + ".lambda_radps", "1/s", positive(), field(&SmcGains::lambda_radps),
+                     axis + " error-dynamics bandwidth lambda"));
+  t.push_back(number(prefix + ".damping_gain", "-", nonNegative(), field(&SmcGains::damping_gain),
+                     axis + " linear gain K_d on the sliding variable"));
+  t.push_back(number(prefix + ".switching_gain_radps", "rad/s", nonNegative(), field(&SmcGains::switching_gain_radps),
+                     axis + " switching gain K_sigma"));
+  t.push_back(number(prefix + ".boundary_layer_radps", "rad/s", positive(), field(&SmcGains::boundary_layer_radps),
+                     axis + " boundary-layer thickness phi"));
+}
+
+#define AUVLOS_REF(member) [](Scenario& s) -> auto& { return s.member; }
+
+const std::vector<Entry>& schema() {
+  static const std::vector<Entry> table = [] {
+    const double kHuge = 1e9;
+    std::vector<Entry> t;
+    t.push_back(withDefaultText(text("name", "", AUVLOS_REF(name), "scenario name (summary, plots)"),
+                                "file stem"));
+    t.push_back(text("description", "", AUVLOS_REF(description), "free text"));
+    // vehicle
+    t.push_back({{"vehicle.model", "string", "-", "remus100", "remus100", "plant model"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   const std::string m = parseString(n, k, c);
+                   if (m != "remus100") {
+                     c.fail(k, n, "must be one of remus100 (got " + m + ")");
+                   }
+                   s.vehicle.model = m;
+                 }});
+    t.push_back(degrees("vehicle.rudder_limit_deg", openClosed(0, 45), AUVLOS_REF(vehicle.params.rudder_limit_rad),
+                        "rudder deflection limit |delta_r|"));
+    t.push_back(degrees("vehicle.stern_plane_limit_deg", openClosed(0, 45),
+                        AUVLOS_REF(vehicle.params.stern_plane_limit_rad), "stern-plane deflection limit |delta_s|"));
+    t.push_back(number("vehicle.rpm_limit", "rpm", openClosed(0, 3000), AUVLOS_REF(vehicle.params.rpm_limit),
+                       "propeller speed limit |n|"));
+    t.push_back(number("vehicle.net_buoyancy_n", "N", closed(-50, 50), AUVLOS_REF(vehicle.params.net_buoyancy_n),
+                       "B - W (> 0 floats up)"));
+    // initial state
+    t.push_back(vec3("initial.position_ned_m", AUVLOS_REF(initial.pos_ned_m), "start position, NED (z = depth)"));
+    t.push_back(degrees("initial.heading_deg", closed(-360, 360), AUVLOS_REF(initial.heading_rad),
+                        "start heading psi (0 = north, 90 = east)"));
+    t.push_back(degrees("initial.pitch_deg", closed(-60, 60), AUVLOS_REF(initial.pitch_rad),
+                        "start pitch theta (> 0 nose up)"));
+    t.push_back(number("initial.speed_mps", "m/s", closed(0, 5), AUVLOS_REF(initial.speed_mps), "start surge speed u"));
+    // path sources
+    t.push_back({{"waypoints", "list of [x, y, z] or {pos: [x, y, z], speed_mps: u}", "m", "-",
+                  ">= 2 waypoints, segments >= 1 m",
+                  "waypoints flown by LOS guidance (one of waypoints, planner, path_field)"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.waypoints = parseList<ScenarioWaypoint>(n, k, c, "waypoints", parseWaypoint);
+                 }});
+    t.push_back(withDefaultText(vec3("planner.start_ned_m", AUVLOS_REF(planner.start_ned_m), "plan start"),
+                                "initial.position_ned_m"));
+    t.back().parse = [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+      s.planner.start_ned_m = parseVec3(n, k, c);
+      s.planner.has_start = true;
+    };
+    t.push_back(required(vec3("planner.goal_ned_m", AUVLOS_REF(planner.goal_ned_m), "plan goal")));
+    t.push_back({{"planner.obstacles", "list of {center: [x, y, z], radius_m: r}", "m", "[]", "radius_m > 0",
+                  "spherical obstacles"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.planner.obstacles = parseList<ScenarioObstacle>(n, k, c, "obstacles", parseObstacle);
+                 }});
+    t.push_back(number("planner.attractive_gain", "-", positive(), AUVLOS_REF(planner.attractive_gain),
+                       "attractive gain zeta of U_att"));
+    t.push_back(number("planner.conic_distance_m", "m", positive(), AUVLOS_REF(planner.conic_distance_m),
+                       "distance d* where U_att turns from quadratic to conic"));
+    t.push_back(number("planner.repulsive_gain", "-", positive(), AUVLOS_REF(planner.repulsive_gain),
+                       "repulsive gain eta of U_rep"));
+    t.push_back(number("planner.influence_m", "m", positive(), AUVLOS_REF(planner.influence_m),
+                       "influence distance rho0 of each obstacle"));
+    t.push_back(number("planner.step_m", "m", openClosed(0, 100), AUVLOS_REF(planner.step_m),
+                       "streamline step ds"));
+    t.push_back(number("planner.waypoint_spacing_m", "m", positive(), AUVLOS_REF(planner.waypoint_spacing_m),
+                       "spacing of the waypoints taken from the streamline"));
+    t.push_back(number("planner.goal_tolerance_m", "m", positive(), AUVLOS_REF(planner.goal_tolerance_m),
+                       "the plan ends this close to the goal"));
+    t.push_back(number("planner.min_force", "-", positive(), AUVLOS_REF(planner.min_force),
+                       "|F| below this away from the goal is a local minimum"));
+    t.push_back({{"planner.max_steps", "integer", "-", std::to_string(defaults().planner.max_steps),
+                  "[1, 1000000]", "streamline step budget"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.planner.max_steps = static_cast<int>(parseInteger(n, k, c, closed(1, 1e6)));
+                 }});
+    t.push_back(required(choice<FieldShape>("path_field.shape", AUVLOS_REF(path_field.shape),
+                                            "vector field: straight line or circular orbit")));
+    t.push_back(vec3("path_field.origin_ned_m", AUVLOS_REF(path_field.origin_ned_m),
+                     "line: a point on it; orbit: its centre (z ignored, see depth_m)"));
+    t.push_back(degrees("path_field.course_deg", closed(-360, 360), AUVLOS_REF(path_field.course_rad),
+                        "line: its course chi_q"));
+    t.push_back(number("path_field.radius_m", "m", positive(), AUVLOS_REF(path_field.radius_m), "orbit radius rho"));
+    t.push_back(boolean("path_field.clockwise", AUVLOS_REF(path_field.clockwise), "orbit direction seen from above"));
+    t.push_back(degrees("path_field.chi_inf_deg", openClosed(0, 90), AUVLOS_REF(path_field.chi_inf_rad),
+                        "line: course offset far from the line chi_inf"));
+    t.push_back(number("path_field.k", "1/m", positive(), AUVLOS_REF(path_field.k),
+                       "convergence gain k of the field"));
+    t.push_back(number("path_field.depth_m", "m", closed(0, 100), AUVLOS_REF(path_field.depth_m), "depth held"));
+    t.push_back(number("path_field.length_m", "m", positive(), AUVLOS_REF(path_field.length_m),
+                       "mission ends after this distance flown along the path"));
+    t.push_back(number("speed_mps", "m/s", openClosed(0, 2.5), AUVLOS_REF(speed_mps), "desired surge speed u_d"));
+    // guidance
+    t.push_back(choice<GuidanceLaw>("guidance.law", AUVLOS_REF(guidance.law),
+                                    "LOS, integral LOS or adaptive LOS (current compensation)"));
+    t.push_back(number("guidance.lookahead_m", "m", positive(), AUVLOS_REF(guidance.los.lookahead_h_m),
+                       "horizontal look-ahead distance Delta_h"));
+    t.push_back(number("guidance.lookahead_vertical_m", "m", positive(), AUVLOS_REF(guidance.los.lookahead_v_m),
+                       "vertical look-ahead distance Delta_v"));
+    t.push_back(choice<VerticalMode>("guidance.vertical", AUVLOS_REF(guidance.los.vertical_mode),
+                                     "vertical LOS: coupled (seed eq. 10b) or decoupled"));
+    t.push_back(degrees("guidance.max_pitch_deg", Range{0, 90, true, true}, AUVLOS_REF(guidance.los.max_pitch_rad),
+                        "limit of the pitch command |theta_d|"));
+    t.push_back(choice<SwitchRule>("guidance.switching", AUVLOS_REF(guidance.los.switch_rule),
+                                   "waypoint switching: along-track fraction p* >= 1, remaining along-track "
+                                   "distance <= R, or sphere of radius R"));
+    t.push_back(number("guidance.acceptance_radius_m", "m", positive(), AUVLOS_REF(guidance.los.switch_radius_m),
+                       "acceptance radius R (radius/sphere); must be shorter than every segment"));
+    t.push_back(number("guidance.integral_gain_mps", "m/s", nonNegative(),
+                       AUVLOS_REF(guidance.los.horizontal.integral_gain), "ILOS integral gain kappa (both axes)"));
+    t.push_back(number("guidance.adaptive_gain_h", "1/(m s)", nonNegative(),
+                       AUVLOS_REF(guidance.los.horizontal.adaptive_gain), "ALOS horizontal adaptation gain gamma_h"));
+    t.push_back(number("guidance.adaptive_gain_v", "1/(m s)", nonNegative(),
+                       AUVLOS_REF(guidance.los.vertical.adaptive_gain), "ALOS vertical adaptation gain gamma_v"));
+    t.push_back(degrees("guidance.crab_bound_deg", Range{0, 90, true, true},
+                        AUVLOS_REF(guidance.los.horizontal.crab_bound_rad), "bound M of the ALOS crab estimates"));
+    t.push_back(number("guidance.capture_m", "m", positive(), AUVLOS_REF(guidance.capture_m),
+                       "|y_e| and |z_e| below this count as captured (summary statistics start there)"));
+    t.push_back(number("guidance.monitor.max_track_error_m", "m", positive(),
+                       AUVLOS_REF(guidance.los.divergence.max_track_error_m),
+                       "divergence: sqrt(y_e^2 + z_e^2) above this for track_error_time_s"));
+    t.push_back(number("guidance.monitor.track_error_time_s", "s", nonNegative(),
+                       AUVLOS_REF(guidance.los.divergence.track_error_time_s), "divergence: persistence of the track error"));
+    t.push_back(number("guidance.monitor.min_progress_mps", "m/s", nonNegative(),
+                       AUVLOS_REF(guidance.los.divergence.min_progress_mps),
+                       "divergence: along-track speed below this for progress_time_s"));
+    t.push_back(number("guidance.monitor.progress_time_s", "s", nonNegative(),
+                       AUVLOS_REF(guidance.los.divergence.progress_time_s), "divergence: persistence of a stall"));
+    // control
+    t.push_back(choice<HeadingLaw>("control.heading.law", AUVLOS_REF(control.heading.law),
+                                   "heading controller: sliding mode or LQR"));
+    t.push_back(number("control.heading.nomoto_gain_1ps", "1/s", positive(),
+                       AUVLOS_REF(control.heading.nomoto_gain_1ps), "Nomoto gain K (steady yaw rate per rudder angle)"));
+    t.push_back(number("control.heading.nomoto_time_constant_s", "s", positive(),
+                       AUVLOS_REF(control.heading.nomoto_time_constant_s), "Nomoto time constant T"));
+    smcKeys(t, "control.heading.smc", [](Scenario& s) -> SmcGains& { return s.control.heading.smc; }, "heading");
+    t.push_back(number("control.pitch.pitch_gain_1ps", "1/s", positive(), AUVLOS_REF(control.pitch.pitch_gain_1ps),
+                       "pitch model gain K_theta (nose-down rate per stern-plane angle)"));
+    t.push_back(number("control.pitch.pitch_time_constant_s", "s", positive(),
+                       AUVLOS_REF(control.pitch.pitch_time_constant_s), "pitch model time constant T_theta"));
+    smcKeys(t, "control.pitch.smc", [](Scenario& s) -> SmcGains& { return s.control.pitch.smc; }, "pitch");
+    t.push_back(number("control.depth.look_ahead_m", "m", positive(), AUVLOS_REF(control.depth.look_ahead_m),
+                       "depth hold: depth error that asks for 45 deg (before the limit)"));
+    t.push_back(degrees("control.depth.max_pitch_deg", openClosed(0, 60), AUVLOS_REF(control.depth.max_pitch_rad),
+                        "depth hold: pitch command limit"));
+    t.push_back(number("control.speed.feedforward_slope_rpm_per_mps", "rpm/(m/s)", positive(),
+                       AUVLOS_REF(control.speed.feedforward_slope_rpm_per_mps), "steady-state rpm map slope a"));
+    t.push_back(number("control.speed.feedforward_offset_rpm", "rpm", any(),
+                       AUVLOS_REF(control.speed.feedforward_offset_rpm), "steady-state rpm map offset b"));
+    t.push_back(number("control.speed.kp_rpm_per_mps", "rpm/(m/s)", nonNegative(),
+                       AUVLOS_REF(control.speed.kp_rpm_per_mps), "speed loop proportional gain"));
+    t.push_back(number("control.speed.ki_rpm_per_m", "rpm/m", nonNegative(), AUVLOS_REF(control.speed.ki_rpm_per_m),
+                       "speed loop integral gain"));
+    // current
+    t.push_back(number("current.speed_mps", "m/s", closed(0, 3), AUVLOS_REF(current.mean_speed_mps),
+                       "current speed V_c (mean, with variation)"));
+    t.push_back(degrees("current.direction_deg", closed(-360, 360), AUVLOS_REF(current.mean_direction_rad),
+                        "direction the water flows toward, beta_c (0 = north, 90 = east)"));
+    t.push_back(number("current.variation.time_constant_s", "s", positive(), AUVLOS_REF(current.time_constant_s),
+                       "Gauss-Markov correlation time tau of speed and direction"));
+    t.push_back(number("current.variation.speed_stddev_mps", "m/s", closed(0, 3), AUVLOS_REF(current.speed_stddev_mps),
+                       "stationary standard deviation of the speed (0 = constant)"));
+    t.push_back(degrees("current.variation.direction_stddev_deg", closed(0, 90),
+                        AUVLOS_REF(current.direction_stddev_rad),
+                        "stationary standard deviation of the direction (0 = constant)"));
+    t.push_back(number("current.variation.max_speed_deviation_mps", "m/s", closed(0, 3),
+                       AUVLOS_REF(current.max_speed_deviation_mps), "bound on |V_c - mean|"));
+    t.push_back(degrees("current.variation.max_direction_deviation_deg", closed(0, 180),
+                        AUVLOS_REF(current.max_direction_deviation_rad), "bound on |beta_c - mean|"));
+    // sim
+    t.push_back(number("sim.dt_s", "s", openClosed(0, 1), AUVLOS_REF(sim.dt_s), "control and plant step"));
+    t.push_back(number("sim.t_max_s", "s", openClosed(0, kHuge), AUVLOS_REF(sim.t_max_s), "time limit"));
+    t.push_back(number("sim.log_rate_hz", "Hz", positive(), AUVLOS_REF(sim.log_rate_hz),
+                       "CSV rows per simulated second (<= 1/dt_s)"));
+    t.push_back(choice<Integrator>("sim.integrator", AUVLOS_REF(sim.integrator),
+                                   "plant integrator: fixed-step RK4 or adaptive Dormand-Prince 5"));
+    t.push_back({{"sim.seed", "integer", "-", std::to_string(defaults().sim.seed), "[0, 4294967295]",
+                  "random seed (current variation)"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.sim.seed = static_cast<std::uint32_t>(parseInteger(n, k, c, closed(0, 4294967295.0)));
+                 }});
+    // outputs
+    t.push_back(text("outputs.dir", "out/<name>", AUVLOS_REF(outputs.dir),
+                     "output folder (relative to the working directory)"));
+    t.push_back(boolean("outputs.csv", AUVLOS_REF(outputs.csv), "write log.csv"));
+    t.push_back(boolean("outputs.summary_json", AUVLOS_REF(outputs.summary_json), "write summary.json"));
+    t.push_back(boolean("outputs.plots", AUVLOS_REF(outputs.plots), "run the plot script after the run"));
+    return t;
+  }();
+  return table;
+}
+
+#undef AUVLOS_REF
+
+const Entry* findEntry(const std::string& key) {
+  for (const auto& e : schema()) {
+    if (e.doc.key == key) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+bool isSection(const std::string& key) {
+  for (const auto& e : schema()) {
+    if (e.doc.key.rfind(key + ".", 0) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string parentOf(const std::string& key) {
+  const auto cut = key.rfind('.');
+  return cut == std::string::npos ? std::string() : key.substr(0, cut);
+}
+
+// --- the walker ---------------------------------------------------------------------------
+
+/// Walks a YAML map: a key in the table is parsed by its entry, a section is walked,
+/// anything else is an unknown key.
+void walk(const Node& map, const std::string& prefix, Scenario& s, Context& ctx) {
+  if (!map.IsMap()) {
+    ctx.fail(prefix, map, "must be a map of keys (got " + shown(map) + ")");
+  }
+  std::set<std::string> present;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      ctx.fail(prefix.empty() ? shown(kv.first) : prefix, kv.first, "keys must be plain names");
+    }
+    const std::string name = kv.first.Scalar();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (!present.insert(name).second) {
+      ctx.fail(key, kv.first, "duplicate key");
+    }
+    ctx.note(key, kv.first);
+    if (const Entry* e = findEntry(key)) {
+      if (!kv.second || kv.second.IsNull()) {
+        ctx.fail(key, kv.first, "missing value");
+      }
+      e->parse(kv.second, key, s, ctx);
+    } else if (isSection(key)) {
+      walk(kv.second, key, s, ctx);
+    } else {
+      ctx.fail(key, kv.first, "unknown key");
+    }
+  }
+}
+
+void checkRequired(const Context& ctx) {
+  for (const auto& e : schema()) {
+    const std::string parent = parentOf(e.doc.key);
+    if (e.required && ctx.seen(parent) && !ctx.seen(e.doc.key)) {
+      ctx.failAt(e.doc.key, "missing required value");
+    }
+  }
+}
+
+void checkPathSource(Scenario& s, const Context& ctx) {
+  std::vector<PathSource> given;
+  for (const auto& [name, source] : detail::choices<PathSource>()) {
+    if (ctx.seen(name)) {
+      if (!given.empty()) {
+        ctx.failAt(name, std::string("conflicts with '") + detail::nameOf(given.front()) +
+                             "' (give only one of waypoints, planner, path_field)");
+      }
+      given.push_back(source);
+    }
+  }
+  if (given.empty()) {
+    ctx.fail("waypoints", 1, "missing required value (give one of waypoints, planner, path_field)");
+  }
+  s.path_source = given.front();
+}
+
+void checkWaypoints(const Scenario& s, const Context& ctx) {
+  const auto& w = s.waypoints;
+  if (w.size() < 2) {
+    ctx.failAt("waypoints", "needs at least 2 waypoints (got " + std::to_string(w.size()) + ")");
+  }
+  double shortest = std::numeric_limits<double>::infinity();
+  std::size_t shortest_at = 1;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const double len = (w[i].pos_ned_m - w[i - 1].pos_ned_m).norm();
+    if (len < kScenarioMinSegment_m) {
+      ctx.failAt("waypoints[" + std::to_string(i) + "]",
+                 "degenerate segment: " + formatNumber(len) + " m from waypoints[" + std::to_string(i - 1) +
+                     "] (segments must be at least " + formatNumber(kScenarioMinSegment_m) + " m)");
+    }
+    if (len < shortest) {
+      shortest = len;
+      shortest_at = i;
+    }
+  }
+  const auto& g = s.guidance.los;
+  if (g.switch_rule != SwitchRule::kAlongTrackFraction && !(g.switch_radius_m < shortest)) {
+    const std::string key = "guidance.acceptance_radius_m";
+    const std::string what = "must be shorter than every segment (got " + formatNumber(g.switch_radius_m) +
+                             ", segment to waypoints[" + std::to_string(shortest_at) + "] is " +
+                             formatNumber(shortest) + " m)";
+    if (ctx.seen(key)) {
+      ctx.failAt(key, what);
+    }
+    ctx.fail(key, ctx.lineOf("waypoints[" + std::to_string(shortest_at) + "]"), what);
+  }
+}
+
+void checkCrossKeys(Scenario& s, const Context& ctx) {
+  checkPathSource(s, ctx);
+  if (s.path_source == PathSource::kWaypoints) {
+    checkWaypoints(s, ctx);
+  }
+  if (s.path_source == PathSource::kPlanner) {
+    const Vec3<double> start = s.planner.has_start ? s.planner.start_ned_m : s.initial.pos_ned_m;
+    if ((s.planner.goal_ned_m - start).norm() <= s.planner.goal_tolerance_m) {
+      ctx.failAt("planner.goal_ned_m", "must be farther than planner.goal_tolerance_m from the start (got " +
+                                           formatVec(s.planner.goal_ned_m) + ")");
+    }
+  }
+  if (s.sim.log_rate_hz * s.sim.dt_s > 1.0 + 1e-9) {
+    ctx.failAt("sim.log_rate_hz", "must be <= 1/sim.dt_s = " + formatNumber(1.0 / s.sim.dt_s) + " (got " +
+                                      formatNumber(s.sim.log_rate_hz) + ")");
+  }
+  if (s.sim.t_max_s < s.sim.dt_s) {
+    ctx.failAt("sim.t_max_s", "must be >= sim.dt_s (got " + formatNumber(s.sim.t_max_s) + ")");
+  }
+}
+
+// --- overrides ----------------------------------------------------------------------------
+
+struct Override {
+  std::string key;
+  std::string value;
+  std::string text;  // as given
+};
+
+Override splitOverride(const std::string& origin, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ScenarioError(origin + ": --set " + text + ": expected KEY=VALUE");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1), text};
+}
+
+void applyOverride(Node& root, const Override& o, const std::string& origin) {
+  if (findEntry(o.key) == nullptr && !isSection(o.key)) {
+    throw ScenarioError(origin + ": --set " + o.text + ": key '" + o.key + "': unknown key");
+  }
+  Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(origin + ": --set " + o.text + ": key '" + o.key + "': not a YAML value (" + e.msg + ")");
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(o.key);
+  for (std::string p; std::getline(ss, p, '.');) {
+    parts.push_back(p);
+  }
+  Node cur;
+  cur.reset(root);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!cur[parts[i]] || !cur[parts[i]].IsMap()) {
+      cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    }
+    Node next = cur[parts[i]];
+    cur.reset(next);
+  }
+  cur[parts.back()] = value;
+}
+
+Scenario load(Node root, const std::string& origin, const std::string& stem,
+              const std::vector<std::string>& overrides) {
+  std::map<std::string, std::string> override_keys;
+  std::vector<Override> parsed;
+  for (const auto& text : overrides) {
+    parsed.push_back(splitOverride(origin, text));
+    override_keys[parsed.back().key] = text;
+  }
+  if (!root || root.IsNull()) {
+    root = YAML::Node(YAML::NodeType::Map);
+  }
+  Context ctx(origin, override_keys);
+  if (!root.IsMap()) {
+    throw ScenarioError(origin + ":" + std::to_string(nodeLine(root) > 0 ? nodeLine(root) : 1) +
+                        ": the scenario must be a map of keys (got " + shown(root) + ")");
+  }
+  for (const auto& o : parsed) {
+    applyOverride(root, o, origin);
+  }
+  Scenario s;
+  walk(root, "", s, ctx);
+  checkRequired(ctx);
+  checkCrossKeys(s, ctx);
+  if (s.name.empty()) {
+    s.name = stem;
+  }
+  return s;
+}
+
+std::string stemOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = base.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
+}
+
+Node parseYaml(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+std::vector<KeyDoc> scenarioKeys() {
+  std::vector<KeyDoc> docs;
+  for (const auto& e : schema()) {
+    docs.push_back(e.doc);
+  }
+  return docs;
+}
+
+std::string scenarioKeysMarkdown() {
+  std::string md = "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& e : schema()) {
+    const auto& d = e.doc;
+    const auto cell = [](std::string v) {
+      for (std::size_t at = v.find('|'); at != std::string::npos; at = v.find('|', at + 2)) {
+        v.insert(at, "\\");
+      }
+      return v;
+    };
+    md += "| `" + d.key + "` | " + cell(d.type) + " | " + d.unit + " | " + (d.def.empty() ? "\"\"" : d.def) +
+          " | " + cell(d.range) + " | " + cell(d.meaning) + " |\n";
+  }
+  return md;
+}
+
+Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,
+                                const std::vector<std::string>& overrides) {
+  Scenario s = load(parseYaml(yaml_text, origin), origin, stemOf(origin), overrides);
+  s.source_file = origin;
+  return s;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError(path + ": cannot open the scenario file");
+  }
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return loadScenarioFromString(buf.str(), path, overrides);
+}
+
+}  // namespace auvlos::sim

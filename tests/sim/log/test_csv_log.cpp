@@ -1,0 +1,134 @@
+// CSV log: header, deterministic number formatting, atomic replacement of an earlier log.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unistd.h>
+
+#include "auvlos/sim/log/csv_log.hpp"
+#include "auvlos/sim/log/summary.hpp"
+
+using auvlos::sim::CsvLog;
+using auvlos::sim::TickSample;
+
+namespace {
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string tempName(const char* stem) {
+  return std::string("/tmp/auvlos_") + stem + "_" + std::to_string(::getpid()) + ".csv";
+}
+
+}  // namespace
+
+TEST_CASE("numbers are written with nine significant digits independent of locale", "[log]") {
+  const auto fmt = [](double v) {
+    std::string s;
+    auvlos::sim::appendNumber(s, v);
+    return s;
+  };
+  CHECK(fmt(0.0) == "0");
+  CHECK(fmt(-0.0) == "0");
+  CHECK(fmt(1.3) == "1.3");
+  CHECK(fmt(-2.5) == "-2.5");
+  CHECK(fmt(3.14159265358979) == "3.14159265");
+  CHECK(fmt(123456789012.0) == "1.23456789e+11");
+  CHECK(fmt(1e-7) == "1e-07");
+}
+
+TEST_CASE("the log header names every column with its unit in the documented order", "[log]") {
+  const std::string path = tempName("header");
+  {
+    CsvLog log(path);
+    TickSample s;
+    s.t_s = 0.5;
+    s.eta << 1, 2, 3, 0.1, 0.2, 0.3;
+    s.segment = 2;
+    s.status = "finished";
+    log.write(s);
+    log.commit();
+  }
+  const std::string text = readAll(path);
+  const std::string header = text.substr(0, text.find('\n'));
+  CHECK(header ==
+        "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps,"
+        "delta_r_rad,delta_s_rad,n_rpm,delta_r_cmd_rad,delta_s_cmd_rad,n_cmd_rpm,psi_d_rad,theta_d_rad,"
+        "u_d_mps,segment,x_e_m,y_e_m,z_e_m,V_e_m2,status");
+  CHECK(text.substr(header.size() + 1) ==
+        "0.5,1,2,3,0.1,0.2,0.3,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,2,0,0,0,0,finished\n");
+  std::remove(path.c_str());
+}
+
+TEST_CASE("a run that fails mid-way leaves the earlier log intact and no temporary", "[log]") {
+  const std::string path = tempName("atomic");
+  {
+    std::ofstream earlier(path);
+    earlier << "earlier run\n";
+  }
+  const auto failing_run = [&path] {
+    CsvLog log(path);
+    TickSample s;
+    for (int i = 0; i < 1000; ++i) {
+      s.t_s = i * 0.1;
+      log.write(s);
+    }
+    REQUIRE(exists(path + ".tmp"));  // the rows go to the temporary
+    throw std::runtime_error("plant failed");
+  };
+  CHECK_THROWS_AS(failing_run(), std::runtime_error);
+  CHECK(readAll(path) == "earlier run\n");
+  CHECK_FALSE(exists(path + ".tmp"));
+
+  // A completed run replaces it.
+  {
+    CsvLog log(path);
+    log.write(TickSample{});
+    CHECK(readAll(path) == "earlier run\n");  // not clobbered before the commit
+    log.commit();
+  }
+  CHECK(readAll(path).rfind("t_s,", 0) == 0);
+  CHECK_FALSE(exists(path + ".tmp"));
+  std::remove(path.c_str());
+}
+
+TEST_CASE("a log that cannot be created is an error at once", "[log]") {
+  CHECK_THROWS_AS(CsvLog("/nonexistent-dir/for/sure/log.csv"), std::runtime_error);
+}
+
+TEST_CASE("the summary JSON has every documented key and null for missing statistics", "[log]") {
+  auvlos::sim::Summary s;
+  s.scenario = "a \"quoted\" name";
+  s.status = "time_limit";
+  s.exit_code = 1;
+  const std::string json = auvlos::sim::toJson(s);
+  for (const char* key :
+       {"scenario", "status", "reached", "waypoints_reached", "waypoints_total", "sim_time_s", "path_length_m",
+        "captured", "capture_time_s", "cross_track_rms_m", "cross_track_max_m", "vertical_track_rms_m",
+        "vertical_track_max_m", "final_position_error_m", "wall_time_s", "real_time_factor", "exit_code"}) {
+    CAPTURE(key);
+    CHECK(json.find(std::string("\"") + key + "\": ") != std::string::npos);
+  }
+  CHECK(json.find("\"cross_track_rms_m\": null") != std::string::npos);
+  CHECK(json.find("\"scenario\": \"a \\\"quoted\\\" name\"") != std::string::npos);
+  CHECK(json.find("\"exit_code\": 1\n}") != std::string::npos);
+}
+
+TEST_CASE("track statistics are the RMS and the largest magnitude", "[log]") {
+  auvlos::sim::TrackStats stats;
+  CHECK(std::isnan(stats.rms()));
+  stats.add(3.0);
+  stats.add(-4.0);
+  // rms of {3, -4} = sqrt((9 + 16) / 2)
+  CHECK_THAT(stats.rms(), Catch::Matchers::WithinAbs(std::sqrt(12.5), 1e-12));
+  CHECK(stats.max() == 4.0);
+}

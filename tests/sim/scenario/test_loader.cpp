@@ -1,0 +1,274 @@
+// Scenario loader: a known-answer file, defaults, every error class of the malformed corpus,
+// command-line overrides, and the docs table covering every key.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+#include "auvlos/sim/scenario/loader.hpp"
+
+using auvlos::sim::loadScenario;
+using auvlos::sim::loadScenarioFromString;
+using auvlos::sim::Scenario;
+using auvlos::sim::ScenarioError;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::string sourceDir() {
+  const char* dir = std::getenv("AUVLOS_SOURCE_DIR");
+  REQUIRE(dir != nullptr);
+  return dir;
+}
+
+/// The message of the ScenarioError thrown by loading `text`, or "" when it loads.
+std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    (void)loadScenarioFromString(text, "inline.yaml", overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* const kFull = R"(name: full
+description: every section once
+vehicle:
+  model: remus100
+  rudder_limit_deg: 20
+initial:
+  position_ned_m: [1, -2, 3]
+  heading_deg: 90
+  pitch_deg: -10
+  speed_mps: 1.1
+waypoints:
+  - [0, 0, 5]
+  - {pos: [100, 0, 5], speed_mps: 1.5}
+  - [100, 100, 15]
+speed_mps: 1.2
+guidance:
+  law: alos
+  lookahead_m: 12
+  lookahead_vertical_m: 18
+  vertical: decoupled
+  max_pitch_deg: 30
+  switching: sphere
+  acceptance_radius_m: 4
+  adaptive_gain_h: 0.001
+  monitor:
+    max_track_error_m: 80
+control:
+  heading:
+    law: lqr
+    nomoto_gain_1ps: 0.3
+  pitch:
+    smc: {lambda_radps: 0.7, damping_gain: 0.4, boundary_layer_radps: 0.15}
+  speed: {kp_rpm_per_mps: 250, ki_rpm_per_m: 25}
+current:
+  speed_mps: 0.4
+  direction_deg: 270
+  variation: {time_constant_s: 200, speed_stddev_mps: 0.05, direction_stddev_deg: 10}
+sim:
+  dt_s: 0.05
+  t_max_s: 300
+  log_rate_hz: 5
+  integrator: dopri5
+  seed: 42
+outputs:
+  dir: out/elsewhere
+  csv: false
+  plots: no
+)";
+
+}  // namespace
+
+TEST_CASE("a full scenario loads to the values written in it with degrees in radians", "[scenario]") {
+  const Scenario s = loadScenarioFromString(kFull, "full.yaml");
+  CHECK(s.name == "full");
+  CHECK(s.description == "every section once");
+  CHECK_THAT(s.vehicle.params.rudder_limit_rad, WithinRel(20 * kDeg, 1e-12));
+  CHECK(s.initial.pos_ned_m == auvlos::Vec3<double>(1, -2, 3));
+  CHECK_THAT(s.initial.heading_rad, WithinRel(3.14159265358979323846 / 2, 1e-12));
+  CHECK_THAT(s.initial.pitch_rad, WithinRel(-10 * kDeg, 1e-12));
+  CHECK_THAT(s.initial.speed_mps, WithinAbs(1.1, 1e-15));
+  REQUIRE(s.path_source == auvlos::sim::PathSource::kWaypoints);
+  REQUIRE(s.waypoints.size() == 3);
+  CHECK(s.waypoints[0].pos_ned_m == auvlos::Vec3<double>(0, 0, 5));
+  CHECK(s.waypoints[0].speed_mps == 0.0);
+  CHECK(s.waypoints[1].pos_ned_m == auvlos::Vec3<double>(100, 0, 5));
+  CHECK_THAT(s.waypoints[1].speed_mps, WithinAbs(1.5, 1e-15));
+  CHECK(s.waypoints[2].pos_ned_m == auvlos::Vec3<double>(100, 100, 15));
+  CHECK_THAT(s.speed_mps, WithinAbs(1.2, 1e-15));
+  CHECK(s.guidance.law == auvlos::sim::GuidanceLaw::kAlos);
+  CHECK_THAT(s.guidance.los.lookahead_h_m, WithinAbs(12.0, 0.0));
+  CHECK_THAT(s.guidance.los.lookahead_v_m, WithinAbs(18.0, 0.0));
+  CHECK(s.guidance.los.vertical_mode == auvlos::VerticalMode::kDecoupled);
+  CHECK_THAT(s.guidance.los.max_pitch_rad, WithinRel(30 * kDeg, 1e-12));
+  CHECK(s.guidance.los.switch_rule == auvlos::SwitchRule::kAcceptanceSphere);
+  CHECK_THAT(s.guidance.los.switch_radius_m, WithinAbs(4.0, 0.0));
+  CHECK_THAT(s.guidance.los.horizontal.adaptive_gain, WithinAbs(0.001, 1e-18));
+  CHECK_THAT(s.guidance.los.divergence.max_track_error_m, WithinAbs(80.0, 0.0));
+  CHECK(s.control.heading.law == auvlos::sim::HeadingLaw::kLqr);
+  CHECK_THAT(s.control.heading.nomoto_gain_1ps, WithinAbs(0.3, 1e-15));
+  CHECK_THAT(s.control.pitch.smc.lambda_radps, WithinAbs(0.7, 1e-15));
+  CHECK_THAT(s.control.pitch.smc.damping_gain, WithinAbs(0.4, 1e-15));
+  CHECK_THAT(s.control.pitch.smc.boundary_layer_radps, WithinAbs(0.15, 1e-15));
+  CHECK_THAT(s.control.speed.kp_rpm_per_mps, WithinAbs(250.0, 0.0));
+  CHECK_THAT(s.control.speed.ki_rpm_per_m, WithinAbs(25.0, 0.0));
+  CHECK_THAT(s.current.mean_speed_mps, WithinAbs(0.4, 1e-15));
+  CHECK_THAT(s.current.mean_direction_rad, WithinRel(270 * kDeg, 1e-12));
+  CHECK_THAT(s.current.time_constant_s, WithinAbs(200.0, 0.0));
+  CHECK_THAT(s.current.speed_stddev_mps, WithinAbs(0.05, 1e-15));
+  CHECK_THAT(s.current.direction_stddev_rad, WithinRel(10 * kDeg, 1e-12));
+  CHECK_THAT(s.sim.dt_s, WithinAbs(0.05, 1e-15));
+  CHECK_THAT(s.sim.t_max_s, WithinAbs(300.0, 0.0));
+  CHECK_THAT(s.sim.log_rate_hz, WithinAbs(5.0, 0.0));
+  CHECK(s.sim.integrator == auvlos::sim::Integrator::kDopri5);
+  CHECK(s.sim.seed == 42u);
+  CHECK(s.outputs.dir == "out/elsewhere");
+  CHECK_FALSE(s.outputs.csv);
+  CHECK(s.outputs.summary_json);
+  CHECK_FALSE(s.outputs.plots);
+}
+
+TEST_CASE("keys left out take the documented defaults", "[scenario]") {
+  const Scenario s = loadScenarioFromString("waypoints: [[0, 0, 0], [300, 0, 0]]\n", "scenarios/mini.yaml");
+  CHECK(s.name == "mini");  // the file stem
+  CHECK_THAT(s.speed_mps, WithinAbs(1.3, 1e-15));  // the seed's mission speed
+  CHECK(s.vehicle.model == "remus100");
+  CHECK(s.guidance.law == auvlos::sim::GuidanceLaw::kLos);
+  CHECK(s.guidance.los.vertical_mode == auvlos::VerticalMode::kCoupled);
+  CHECK(s.guidance.los.switch_rule == auvlos::SwitchRule::kAlongTrackFraction);
+  CHECK_THAT(s.guidance.los.max_pitch_rad, WithinRel(30 * kDeg, 1e-12));  // the core's default
+  CHECK(s.sim.integrator == auvlos::sim::Integrator::kRk4);
+  CHECK(s.outputs.dir.empty());
+  CHECK(s.outputs.csv);
+  CHECK(s.outputs.summary_json);
+}
+
+TEST_CASE("a planner section and a path field section select their path source", "[scenario]") {
+  const Scenario p = loadScenarioFromString(
+      "planner:\n  goal_ned_m: [300, 0, 5]\n  obstacles:\n    - {center: [150, 0, 5], radius_m: 10}\n", "p.yaml");
+  CHECK(p.path_source == auvlos::sim::PathSource::kPlanner);
+  CHECK_FALSE(p.planner.has_start);
+  REQUIRE(p.planner.obstacles.size() == 1);
+  CHECK(p.planner.obstacles[0].center_ned_m == auvlos::Vec3<double>(150, 0, 5));
+  CHECK(p.planner.obstacles[0].radius_m == 10.0);
+  const Scenario f = loadScenarioFromString(
+      "path_field:\n  shape: orbit\n  radius_m: 40\n  chi_inf_deg: 45\n", "f.yaml");
+  CHECK(f.path_source == auvlos::sim::PathSource::kPathField);
+  CHECK(f.path_field.shape == auvlos::sim::FieldShape::kOrbit);
+  CHECK_THAT(f.path_field.chi_inf_rad, WithinRel(45 * kDeg, 1e-12));
+}
+
+TEST_CASE("every file of the malformed corpus gives its one message with file line and key", "[scenario]") {
+  // file, expected fragment (line numbers counted by hand in each file)
+  const auto [file, fragment] = GENERATE(table<std::string, std::string>({
+      {"unknown_key.yaml", "unknown_key.yaml:5: key 'guidance.lookahed_m': unknown key"},
+      {"wrong_type.yaml", "wrong_type.yaml:4: key 'guidance.lookahead_m': must be a number (got 'fifteen')"},
+      {"out_of_range.yaml", "out_of_range.yaml:5: key 'guidance.lookahead_m': must be > 0 (got -3)"},
+      {"missing_required.yaml", "missing_required.yaml:2: key 'planner.goal_ned_m': missing required value"},
+      {"no_path.yaml", "no_path.yaml:1: key 'waypoints': missing required value"},
+      {"two_paths.yaml", "two_paths.yaml:3: key 'planner': conflicts with 'waypoints'"},
+      {"degenerate_segment.yaml", "degenerate_segment.yaml:5: key 'waypoints[2]': degenerate segment: 0.2 m"},
+      {"non_finite.yaml", "non_finite.yaml:4: key 'waypoints[1][1]': must be finite (got .nan)"},
+      {"acceptance_radius.yaml",
+       "acceptance_radius.yaml:8: key 'guidance.acceptance_radius_m': must be shorter than every segment (got 50"},
+      {"bad_enum.yaml", "bad_enum.yaml:4: key 'guidance.law': must be one of los|ilos|alos (got pid)"},
+      {"bad_vector.yaml",
+       "bad_vector.yaml:4: key 'initial.position_ned_m': must be a list of 3 numbers [x, y, z] (got [1, 2])"},
+      {"syntax_error.yaml", "syntax_error.yaml:3: YAML syntax error"},
+      {"duplicate_key.yaml", "duplicate_key.yaml:5: key 'sim.dt_s': duplicate key"},
+      {"too_few_waypoints.yaml", "too_few_waypoints.yaml:2: key 'waypoints': needs at least 2 waypoints (got 1)"},
+      {"log_rate.yaml", "log_rate.yaml:5: key 'sim.log_rate_hz': must be <= 1/sim.dt_s = 10 (got 50)"},
+      {"waypoint_item_key.yaml", "waypoint_item_key.yaml:4: key 'waypoints[1].speed': unknown key"},
+      {"missing_value.yaml", "missing_value.yaml:4: key 'current.speed_mps': missing value"},
+      {"not_a_section.yaml", "not_a_section.yaml:3: key 'guidance': must be a map of keys (got 3)"},
+      {"bad_integer.yaml", "bad_integer.yaml:4: key 'sim.seed': must be an integer (got 1.5)"},
+      {"bad_vehicle.yaml", "bad_vehicle.yaml:3: key 'vehicle.model': must be one of remus100 (got remus600)"},
+  }));
+  CAPTURE(file);
+  const std::string path = sourceDir() + "/tests/scenarios_bad/" + file;
+  std::string message;
+  try {
+    (void)loadScenario(path);
+  } catch (const ScenarioError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Contains(fragment));
+  CHECK(message.find('\n') == std::string::npos);  // one message, one line
+}
+
+TEST_CASE("an override replaces a file value before validation", "[scenario]") {
+  const std::string text = "waypoints: [[0, 0, 0], [300, 0, 0]]\nguidance:\n  lookahead_m: 10\n";
+  const Scenario s = loadScenarioFromString(
+      text, "o.yaml",
+      {"guidance.lookahead_m=15", "current.direction_deg=90", "sim.integrator=dopri5",
+       "waypoints=[[0, 0, 0], [50, 0, 2], [50, 50, 2]]"});
+  CHECK_THAT(s.guidance.los.lookahead_h_m, WithinAbs(15.0, 0.0));
+  CHECK_THAT(s.current.mean_direction_rad, WithinRel(90 * kDeg, 1e-12));  // a section the file lacks
+  CHECK(s.sim.integrator == auvlos::sim::Integrator::kDopri5);
+  REQUIRE(s.waypoints.size() == 3);
+  CHECK(s.waypoints[2].pos_ned_m == auvlos::Vec3<double>(50, 50, 2));
+  // Later overrides win.
+  const Scenario t = loadScenarioFromString(text, "o.yaml", {"speed_mps=1.0", "speed_mps=1.5"});
+  CHECK_THAT(t.speed_mps, WithinAbs(1.5, 0.0));
+}
+
+TEST_CASE("a bad override is validated like the file and names the option", "[scenario]") {
+  const std::string text = "waypoints: [[0, 0, 0], [300, 0, 0]]\n";
+  CHECK_THAT(errorOf(text, {"guidance.lookahead_m=-3"}),
+             Contains("inline.yaml: --set guidance.lookahead_m=-3: key 'guidance.lookahead_m': must be > 0 (got -3)"));
+  CHECK_THAT(errorOf(text, {"guidance.lookahed_m=3"}),
+             Contains("--set guidance.lookahed_m=3: key 'guidance.lookahed_m': unknown key"));
+  CHECK_THAT(errorOf(text, {"guidance.law=pid"}), Contains("key 'guidance.law': must be one of los|ilos|alos"));
+  CHECK_THAT(errorOf(text, {"lookahead"}), Contains("--set lookahead: expected KEY=VALUE"));
+  CHECK_THAT(errorOf(text, {"waypoints=[[0, 0, 0], [0.5, 0, 0]]"}),
+             Contains("--set waypoints=[[0, 0, 0], [0.5, 0, 0]]: key 'waypoints[1]': degenerate segment"));
+}
+
+TEST_CASE("a path source must be given and needs what it depends on", "[scenario]") {
+  CHECK_THAT(errorOf(""), Contains("inline.yaml:1: key 'waypoints': missing required value"));
+  CHECK_THAT(errorOf("path_field:\n  radius_m: 30\n"),
+             Contains("inline.yaml:1: key 'path_field.shape': missing required value"));
+  CHECK_THAT(errorOf("planner:\n  goal_ned_m: [1, 0, 0]\n"),
+             Contains("key 'planner.goal_ned_m': must be farther than planner.goal_tolerance_m"));
+  CHECK_THAT(errorOf("- 1\n- 2\n"), Contains("inline.yaml:1: the scenario must be a map of keys"));
+}
+
+TEST_CASE("the acceptance radius is only checked when a radius rule uses it", "[scenario]") {
+  const std::string text = "waypoints: [[0, 0, 0], [30, 0, 0]]\nguidance: {acceptance_radius_m: 40}\n";
+  CHECK(errorOf(text).empty());  // along_track ignores R
+  CHECK_THAT(errorOf(text, {"guidance.switching=radius"}),
+             Contains("key 'guidance.acceptance_radius_m': must be shorter than every segment (got 40"));
+}
+
+TEST_CASE("a missing file is one message naming it", "[scenario]") {
+  try {
+    (void)loadScenario("no/such/file.yaml");
+    FAIL("loaded a file that does not exist");
+  } catch (const ScenarioError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("no/such/file.yaml: cannot open"));
+  }
+}
+
+TEST_CASE("the format document lists every key of the schema", "[scenario]") {
+  std::ifstream in(sourceDir() + "/docs/scenario-format.md");
+  REQUIRE(in.good());
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const auto keys = auvlos::sim::scenarioKeys();
+  REQUIRE(keys.size() > 50);
+  for (const auto& k : keys) {
+    CAPTURE(k.key);
+    CHECK_THAT(doc.str(), Contains("| `" + k.key + "` |"));
+  }
+}
