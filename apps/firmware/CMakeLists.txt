@@ -1,0 +1,118 @@
+# auvlos firmware: Cortex-M images (cross builds with cmake/toolchains/*.cmake) and, in host
+# builds, the host side of the host-vs-target comparison table. See README.md.
+if(NOT CMAKE_CROSSCOMPILING)
+  if(AUVLOS_BUILD_TESTS)
+    add_subdirectory(host)
+  endif()
+  return()
+endif()
+if(NOT AUVLOS_BUILD_FIRMWARE)
+  return()
+endif()
+if(NOT DEFINED AUVLOS_FW_SCALAR OR NOT DEFINED AUVLOS_FW_TARGET_NAME)
+  message(FATAL_ERROR "auvlos firmware: configure with a toolchain file from cmake/toolchains")
+endif()
+include(ExternalProject)
+cmake_policy(SET CMP0110 NEW)  # test names are sentences
+
+set(fw ${AUVLOS_FW_TARGET_NAME})
+set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(fw_linker_script ${fw_dir}/common/mps2.ld)
+
+# Compile settings of every firmware translation unit: the project's warnings (-Werror with
+# AUVLOS_WERROR, as the fw-* presets set), the build's scalar.
+function(auvlos_fw_compile target)
+  target_include_directories(${target} PRIVATE ${fw_dir})
+  target_compile_definitions(${target} PRIVATE AUVLOS_FW_SCALAR=${AUVLOS_FW_SCALAR})
+  auvlos_set_warnings(${target})
+endfunction()
+
+add_library(fw_startup_${fw} OBJECT common/startup.c)
+auvlos_fw_compile(fw_startup_${fw})
+
+# auvlos_fw_image(<name> <sources...>): a linked image <name>.elf with our start-up code.
+function(auvlos_fw_image name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:fw_startup_${fw}>)
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${fw_linker_script})
+  target_link_libraries(${name} PRIVATE auvlos::core)
+  auvlos_fw_compile(${name})
+  target_link_options(${name} PRIVATE -nostartfiles --specs=nano.specs -T ${fw_linker_script}
+                      -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
+endfunction()
+
+# The core alone, for its size and -fstack-usage figures.
+add_library(fw_core_${fw} OBJECT common/gnc_core.cpp)
+target_link_libraries(fw_core_${fw} PRIVATE auvlos::core)
+auvlos_fw_compile(fw_core_${fw})
+target_compile_options(fw_core_${fw} PRIVATE -fstack-usage)
+
+# Every core header compiles for this target with the warning set and -Werror.
+file(GLOB_RECURSE fw_core_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/auvlos/*.hpp)
+list(FILTER fw_core_headers EXCLUDE REGEX "^auvlos/sim/")
+set(fw_header_tus "")
+foreach(header IN LISTS fw_core_headers)
+  string(MAKE_C_IDENTIFIER "${header}" id)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${header}\"\n")
+  list(APPEND fw_header_tus ${tu})
+endforeach()
+add_library(fw_header_check_${fw} OBJECT ${fw_header_tus})
+target_link_libraries(fw_header_check_${fw} PRIVATE auvlos::core)
+target_compile_options(fw_header_check_${fw} PRIVATE ${AUVLOS_WARNING_FLAGS} -Werror)
+
+# Images: the example (what a vehicle port copies), the semihosting test image, two canaries.
+auvlos_fw_image(fw_example_${fw} example/main.cpp example/board_stub.cpp)
+auvlos_fw_image(fw_table_${fw} target_test/main.cpp)
+auvlos_fw_image(fw_fault_canary_${fw} target_test/fault_canary.cpp)
+auvlos_fw_image(fw_heap_canary_${fw} target_test/heap_canary.cpp)
+target_link_options(fw_heap_canary_${fw} PRIVATE --specs=nosys.specs)
+add_custom_target(fw_${fw} ALL DEPENDS fw_core_${fw} fw_header_check_${fw})
+
+# The host table program, built with the host compiler by a small sub-build so that ctest in
+# this directory can compare host and target without a second build tree.
+set(fw_host_dir ${CMAKE_CURRENT_BINARY_DIR}/host-table)
+ExternalProject_Add(fw_host_table
+  SOURCE_DIR ${fw_dir}/host
+  BINARY_DIR ${fw_host_dir}
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DAUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+  INSTALL_COMMAND ""
+  BUILD_ALWAYS ON
+  USES_TERMINAL_BUILD ON)
+set(fw_host_exe ${fw_host_dir}/fw_table_host)
+
+# --- tests (ctest in this build directory) ---------------------------------------------------
+enable_testing()
+set(fw_qemu_args -DQEMU=${AUVLOS_FW_QEMU} -DMACHINE=${AUVLOS_FW_QEMU_MACHINE}
+                 -DCPU=${AUVLOS_FW_QEMU_CPU})
+set(fw_table_out ${CMAKE_CURRENT_BINARY_DIR}/table_${fw}.txt)
+set(p "fw_${fw}: ")
+
+foreach(image fw_example_${fw} fw_table_${fw})
+  add_test(NAME "${p}${image} links no heap or C++ runtime symbols"
+           COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_FILE:${image}>
+                   -P ${fw_dir}/cmake/check_symbols.cmake)
+endforeach()
+add_test(NAME "${p}symbol check names malloc in the heap canary"
+         COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_FILE:fw_heap_canary_${fw}>
+                 -DEXPECT=malloc -P ${fw_dir}/cmake/check_symbols.cmake)
+add_test(NAME "${p}a fault ends the QEMU run with failure"
+         COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_fault_canary_${fw}>
+                 -P ${fw_dir}/cmake/run_qemu.cmake)
+set_tests_properties("${p}a fault ends the QEMU run with failure" PROPERTIES WILL_FAIL TRUE)
+
+add_test(NAME "${p}table image runs under QEMU"
+         COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_table_${fw}>
+                 -DOUTPUT=${fw_table_out} -P ${fw_dir}/cmake/run_qemu.cmake)
+set_tests_properties("${p}table image runs under QEMU" PROPERTIES FIXTURES_SETUP fw_table_${fw})
+add_test(NAME "${p}target table matches the host table"
+         COMMAND ${fw_host_exe} --scalar ${AUVLOS_FW_SCALAR} --compare ${fw_table_out})
+add_test(NAME "${p}figures stay within the committed ceilings"
+         COMMAND ${CMAKE_COMMAND} -DTARGET=${fw} -DFIGURES=${fw_table_out}
+                 -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_${fw}>
+                 -DCEILINGS=${fw_dir}/ceilings.cmake
+                 -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/figures_${fw}.txt
+                 -P ${fw_dir}/cmake/check_figures.cmake)
+set_tests_properties("${p}target table matches the host table"
+                     "${p}figures stay within the committed ceilings"
+                     PROPERTIES FIXTURES_REQUIRED fw_table_${fw})

@@ -1,0 +1,93 @@
+# Collect the firmware figures of one target and fail if any grows past its committed
+# ceiling (apps/firmware/ceilings.cmake).
+#
+#   cmake -DTARGET=m4 -DFIGURES=table_m4.txt -DSIZE=arm-none-eabi-size -DCORE_OBJECT=gnc_core.o
+#         -DCEILINGS=ceilings.cmake [-DOUTPUT=figures_m4.txt] -P check_figures.cmake
+#
+# Figures:
+#  core_text_bytes, core_data_bytes, core_bss_bytes   arm-none-eabi-size of the core object
+#  stack_static_max_frame_bytes   largest frame in the core object's -fstack-usage file
+#  tick_stack_painted_bytes       deepest stack of one tick under QEMU, libm included
+#  tick_instructions_max/_mean    instructions per tick under QEMU -icount shift=0
+cmake_policy(VERSION 3.16)
+foreach(v TARGET FIGURES SIZE CORE_OBJECT CEILINGS)
+  if(NOT ${v})
+    message(FATAL_ERROR "check_figures.cmake: -D${v}=... is required")
+  endif()
+endforeach()
+
+set(names "")
+macro(add_figure name value)
+  set(figure_${name} ${value})
+  list(APPEND names ${name})
+endmacro()
+
+# Size of the core object.
+execute_process(COMMAND ${SIZE} -B ${CORE_OBJECT} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT size_out MATCHES "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")
+  message(FATAL_ERROR "cannot read the size of ${CORE_OBJECT}: ${size_out}")
+endif()
+add_figure(core_text_bytes ${CMAKE_MATCH_1})
+add_figure(core_data_bytes ${CMAKE_MATCH_2})
+add_figure(core_bss_bytes ${CMAKE_MATCH_3})
+
+# Largest frame in the -fstack-usage file written next to the object.
+string(REGEX REPLACE "\\.[^./]+$" ".su" su_file "${CORE_OBJECT}")
+if(NOT EXISTS ${su_file})
+  message(FATAL_ERROR "no stack-usage file ${su_file} (is the core built with -fstack-usage?)")
+endif()
+file(STRINGS ${su_file} su_lines)
+set(max_frame 0)
+set(max_frame_fn "")
+foreach(line IN LISTS su_lines)
+  if(line MATCHES "^(.*)\t([0-9]+)\t([a-z,]+)$")
+    if(CMAKE_MATCH_2 GREATER max_frame)
+      set(max_frame ${CMAKE_MATCH_2})
+      set(max_frame_fn "${CMAKE_MATCH_1}")
+      if(NOT CMAKE_MATCH_3 STREQUAL "static")
+        message(WARNING "frame of ${CMAKE_MATCH_1} is ${CMAKE_MATCH_3}, not static")
+      endif()
+    endif()
+  endif()
+endforeach()
+add_figure(stack_static_max_frame_bytes ${max_frame})
+
+# Figures printed by the test image under QEMU.
+file(STRINGS ${FIGURES} figure_lines REGEX "^figure ")
+foreach(line IN LISTS figure_lines)
+  if(line MATCHES "^figure ([a-z_]+) ([0-9]+)$")
+    add_figure(${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  endif()
+endforeach()
+
+include(${CEILINGS})
+set(report "auvlos firmware figures, target ${TARGET}:\n")
+set(failed "")
+foreach(name IN LISTS names)
+  set(ceiling_var AUVLOS_FW_CEILING_${TARGET}_${name})
+  if(DEFINED ${ceiling_var})
+    set(ceiling ${${ceiling_var}})
+    if(figure_${name} GREATER ceiling)
+      set(verdict "OVER CEILING")
+      list(APPEND failed ${name})
+    else()
+      set(verdict "ok")
+    endif()
+    string(APPEND report "  ${name} = ${figure_${name}} (ceiling ${ceiling}) ${verdict}\n")
+  else()
+    string(APPEND report "  ${name} = ${figure_${name}}\n")
+  endif()
+endforeach()
+string(APPEND report "  largest static frame: ${max_frame_fn}\n")
+foreach(required tick_instructions_max tick_stack_painted_bytes core_text_bytes)
+  if(NOT DEFINED figure_${required})
+    list(APPEND failed "${required} (missing)")
+  endif()
+endforeach()
+if(OUTPUT)
+  file(WRITE ${OUTPUT} "${report}")
+endif()
+message("${report}")
+if(failed)
+  message(FATAL_ERROR "figures past their ceiling: ${failed}")
+endif()

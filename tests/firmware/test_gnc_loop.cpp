@@ -1,0 +1,99 @@
+// The firmware guidance-and-control tick against hand-worked geometry of the demo mission
+// (w0 = (0,0,5), w1 = (40,0,5), w2 = (40,40,10), w3 = (0,40,10); look-ahead 8 m).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "common/gnc_table.hpp"
+
+using namespace auvlos::firmware;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+template <class T>
+GncLoop<T> demoLoop() {
+  static Mission<T> mission;  // static: the test is about the loop, not stack usage
+  REQUIRE(makeDemoMission(mission) == auvlos::Status::kOk);
+  GncLoop<T> loop;
+  REQUIRE(loop.setParams(GncParams<T>{}) == auvlos::Status::kOk);
+  REQUIRE(loop.setMission(mission) == auvlos::Status::kOk);
+  return loop;
+}
+
+template <class T>
+NavSample<T> at(T north, T east, T down) {
+  NavSample<T> nav;
+  nav.pos_ned = auvlos::Vec3<T>(north, east, down);
+  nav.surge_mps = T(1.3);
+  return nav;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[firmware]", float,
+                   double) {
+  using T = TestType;
+  GncLoop<T> loop = demoLoop<T>();
+  const double tol = 1e-5;
+
+  const GncOutput<T> on_path = loop.tick(at(T(10), T(0), T(5)));
+  CHECK(on_path.status == auvlos::Status::kOk);
+  CHECK(on_path.segment == 0);
+  CHECK_THAT(static_cast<double>(on_path.cross_track_m), WithinAbs(0.0, tol));
+  CHECK_THAT(static_cast<double>(on_path.heading_cmd_rad), WithinAbs(0.0, tol));
+  CHECK_THAT(static_cast<double>(on_path.pitch_cmd_rad), WithinAbs(0.0, tol));
+
+  // 8 m to starboard with an 8 m look-ahead: steer 45 degrees to port.
+  const GncOutput<T> starboard = loop.tick(at(T(10), T(8), T(5)));
+  CHECK_THAT(static_cast<double>(starboard.cross_track_m), WithinAbs(8.0, tol));
+  CHECK_THAT(static_cast<double>(starboard.heading_cmd_rad), WithinAbs(-std::atan(1.0), tol));
+  CHECK_THAT(static_cast<double>(starboard.lyapunov), WithinAbs(32.0, 1e-4));
+
+  // 8 m below the path: nose up by atan(1), limited to the 0.35 rad pitch command.
+  const GncOutput<T> below = loop.tick(at(T(10), T(0), T(13)));
+  CHECK_THAT(static_cast<double>(below.vertical_track_m), WithinAbs(8.0, tol));
+  CHECK_THAT(static_cast<double>(below.pitch_cmd_rad), WithinAbs(0.35, tol));
+}
+
+TEMPLATE_TEST_CASE("a non-finite sample holds the last command", "[firmware]", float, double) {
+  using T = TestType;
+  GncLoop<T> loop = demoLoop<T>();
+  const GncOutput<T> good = loop.tick(at(T(12), T(3), T(6)));
+  const GncOutput<T> bad = loop.tick(at(std::numeric_limits<T>::quiet_NaN(), T(3), T(6)));
+  CHECK(bad.status == auvlos::Status::kNonFiniteInput);
+  CHECK(bad.rudder_rad == good.rudder_rad);
+  CHECK(bad.stern_plane_rad == good.stern_plane_rad);
+  CHECK(bad.propeller_rpm == good.propeller_rpm);
+  CHECK(bad.heading_cmd_rad == good.heading_cmd_rad);
+}
+
+TEMPLATE_TEST_CASE("crossing end planes switches one segment per tick then finishes",
+                   "[firmware]", float, double) {
+  using T = TestType;
+  GncLoop<T> loop = demoLoop<T>();
+  // Past w1 and even past the end plane of leg 1 -> 2: still only one switch.
+  CHECK(loop.tick(at(T(41), T(41), T(10))).segment == 1);
+  CHECK(loop.tick(at(T(41), T(41), T(10))).segment == 2);
+  const GncOutput<T> last = loop.tick(at(T(-1), T(40), T(10)));
+  CHECK(last.segment == 2);
+  CHECK(last.status == auvlos::Status::kFinished);
+  // The last leg heads west.
+  CHECK_THAT(std::fabs(static_cast<double>(last.heading_cmd_rad)), WithinAbs(std::acos(-1.0), 1e-5));
+}
+
+TEMPLATE_TEST_CASE("every table row gives commands within the actuator limits", "[firmware]",
+                   float, double) {
+  using T = TestType;
+  GncLoop<T> loop = demoLoop<T>();
+  const GncParams<T> limits{};
+  for (const TableInput& row : kTableInputs) {
+    const GncOutput<T> out = loop.tick(toNavSample<T>(row));
+    CHECK(std::fabs(out.rudder_rad) <= limits.max_fin_rad);
+    CHECK(std::fabs(out.stern_plane_rad) <= limits.max_fin_rad);
+    CHECK(out.propeller_rpm >= T(0));
+    CHECK(out.propeller_rpm <= limits.max_rpm);
+    CHECK(std::isfinite(out.heading_cmd_rad));
+  }
+}
