@@ -45,13 +45,25 @@ Mat6<double> coriolisFromMass(const Mat6<double>& m, const Vec6<double>& nu) {
   return c;
 }
 
+// Sines and cosines of roll and pitch, shared by g(η) and T(Θ).
+struct RollPitchTrig {
+  double sp;  // sin φ
+  double cp;  // cos φ
+  double st;  // sin θ
+  double ct;  // cos θ
+};
+
+RollPitchTrig rollPitchTrig(double phi, double theta) {
+  return RollPitchTrig{std::sin(phi), std::cos(phi), std::sin(theta), std::cos(theta)};
+}
+
 // Restoring forces g(η) (Fossen 2021, ch. 4), from the attitude only.
 Vec6<double> restoring(double weight_n, double buoyancy_n, const Vec3<double>& r_g,
-                       const Vec3<double>& r_b, double phi, double theta) {
-  const double sp = std::sin(phi);
-  const double cp = std::cos(phi);
-  const double st = std::sin(theta);
-  const double ct = std::cos(theta);
+                       const Vec3<double>& r_b, const RollPitchTrig& trig) {
+  const double sp = trig.sp;
+  const double cp = trig.cp;
+  const double st = trig.st;
+  const double ct = trig.ct;
   const double wb = weight_n - buoyancy_n;
   const Vec3<double> moment_arm = weight_n * r_g - buoyancy_n * r_b;  // [x, y, z]_g W − [..]_b B
   Vec6<double> g;
@@ -263,8 +275,10 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
                     cl * cl / (kPi * kHullSpanEfficiency * model.hull_aspect_ratio);
   const double drag_n = dyn_pressure_area * cd;
   const double lift_n = dyn_pressure_area * cl;
-  const double ca = std::cos(alpha);
-  const double sa = std::sin(alpha);
+  // cos α, sin α from the velocity (α = atan2(w_r, u_r)); trigonometry only when both are 0.
+  const double speed_xz = std::sqrt(u_r * u_r + w_r * w_r);
+  const double ca = speed_xz > 0.0 ? u_r / speed_xz : std::cos(alpha);
+  const double sa = speed_xz > 0.0 ? w_r / speed_xz : std::sin(alpha);
 
   // Eq. 8: cross-flow drag by strip theory.
   const double strip_dx = p.length_m / double(kCrossFlowStrips - 1);
@@ -281,7 +295,8 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   }
 
   // Eq. 9: restoring forces.
-  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n, p.cg_body_m, p.cb_body_m, phi, theta);
+  const RollPitchTrig trig = rollPitchTrig(phi, theta);
+  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n, p.cg_body_m, p.cb_body_m, trig);
 
   // Eq. 10: fin forces.
   const double fin_area = 2.0 * p.fin_area_m2;
@@ -312,13 +327,12 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   rate.rpm = (clipSymmetric(command.rpm, p.rpm_limit) - n_rpm) / p.propeller_time_constant_s;
 
   // Kinematics η̇ = J(η) ν (Fossen 2021, ch. 2).
-  const double sp = std::sin(phi);
-  const double cp = std::cos(phi);
-  const double st = std::sin(theta);
-  const double ct = std::cos(theta);
+  const double sp = trig.sp;
+  const double cp = trig.cp;
+  const double ct = trig.ct;
   const Mat3<double> ned_R_body = rotZyx(phi, theta, psi);
   rate.eta.head<3>() = ned_R_body * nu.head<3>();
-  const double tt = st / ct;
+  const double tt = trig.st / ct;
   rate.eta(3) = nu(3) + sp * tt * nu(4) + cp * tt * nu(5);
   rate.eta(4) = cp * nu(4) - sp * nu(5);
   rate.eta(5) = (sp * nu(4) + cp * nu(5)) / ct;
