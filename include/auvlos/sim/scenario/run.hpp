@@ -1,0 +1,70 @@
+/// @file
+/// The closed loop of one scenario, without the command line: the library form of `auvsim`
+/// that tests, a Monte-Carlo app and benchmarks reuse.
+///
+/// Each control tick dt: navigation state from the plant -> LOS guidance on the waypoints
+/// (planned once at the start for a `planner` scenario) or the line/orbit vector field ->
+/// heading (SMC or LQR), pitch (SMC) and speed controllers -> actuator commands held over the
+/// step -> plant step (RK4 or dopri5) with the current of that step.
+#pragma once
+
+#include <csignal>
+#include <cstdint>
+#include <vector>
+
+#include "auvlos/sim/log/sample.hpp"
+#include "auvlos/sim/log/summary.hpp"
+#include "auvlos/sim/scenario/scenario.hpp"
+
+namespace auvlos::sim {
+
+/// How a run ended.
+enum class MissionStatus : std::uint8_t {
+  kCompleted,         ///< last waypoint reached / path length flown
+  kTimeLimit,         ///< sim.t_max_s reached first
+  kLocalMinimum,      ///< the planner stopped in a potential-field local minimum
+  kPlannerFailed,     ///< the planner failed otherwise (no progress, capacity, bad start)
+  kDivergence,        ///< the guidance divergence monitor fired
+  kPlantSingularity,  ///< the plant refused a step (pitch singularity, non-finite state)
+  kInterrupted,       ///< stopped from outside (RunOptions::stop)
+};
+
+const char* toString(MissionStatus s) noexcept;
+/// 0 for kCompleted, 1 for every failure.
+int exitCode(MissionStatus s) noexcept;
+
+/// Waypoint capacity of the guidance in the simulator.
+inline constexpr std::size_t kSimMaxWaypoints = 256;
+
+/// What a run follows, known once it starts.
+struct RunStart {
+  const Scenario* scenario{nullptr};
+  std::vector<Vec3<double>> path_ned_m;  ///< waypoints flown (planned ones for a planner); empty for a field
+};
+
+struct RunResult {
+  MissionStatus status{MissionStatus::kTimeLimit};
+  Summary summary{};
+  std::vector<Vec3<double>> path_ned_m;  ///< as in RunStart
+};
+
+/// Receives the run as it unfolds. Samples come at sim.log_rate_hz (the first and the last
+/// tick always). The default implementations ignore everything.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void onStart(const RunStart& start) { (void)start; }
+  virtual void onSample(const TickSample& sample) { (void)sample; }
+  virtual void onFinish(const RunResult& result) { (void)result; }
+};
+
+struct RunOptions {
+  const volatile std::sig_atomic_t* stop{nullptr};  ///< non-zero: stop with kInterrupted
+};
+
+/// Fly the scenario to its end.
+/// @throws std::invalid_argument when the scenario does not fit the core (a parameter rejected
+///         by a core setParams, more than kSimMaxWaypoints waypoints)
+RunResult runScenario(const Scenario& scenario, Observer& observer, const RunOptions& options = {});
+
+}  // namespace auvlos::sim
