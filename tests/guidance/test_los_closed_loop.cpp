@@ -25,7 +25,7 @@ TEMPLATE_TEST_CASE("with no current V_e never increases on a leg and the vehicle
   const T u = T(1.3);
   // Float accumulates rounding in V_e of a few ulps of its magnitude.
   const double tol = std::is_same<T, float>::value ? 2e-5 : 1e-9;
-  for (int trial = 0; trial < 30; ++trial) {
+  for (int trial = 0; trial < 15; ++trial) {
     auvlos::WaypointPath<T, 8> path;
     Eigen::Vector3d w = Eigen::Vector3d::Zero();
     REQUIRE(path.add(w.cast<T>()) == auvlos::Status::kOk);

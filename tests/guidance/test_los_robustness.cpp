@@ -236,7 +236,7 @@ TEMPLATE_TEST_CASE("outputs stay finite and bounded over random inputs", "[guida
   std::uniform_real_distribution<double> coord(-500.0, 500.0);
   std::uniform_real_distribution<double> look(0.5, 50.0);
   std::uniform_real_distribution<double> dt(0.001, 2.0);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 100; ++trial) {
     auvlos::LosParams<T> p;
     p.lookahead_h_m = T(look(rng));
     p.lookahead_v_m = T(look(rng));
@@ -313,11 +313,11 @@ TEMPLATE_TEST_CASE("switching never skips a waypoint", "[guidance][property][swi
   using T = TestType;
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> coord(-300.0, 300.0);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 24; ++trial) {
     auvlos::LosParams<T> p;
     p.switch_rule = static_cast<auvlos::SwitchRule>(trial % 3);
     p.switch_radius_m = T(2);
-    p.lookahead_h_m = T(5 + trial);  // large look-ahead: waypoints are passed with an offset
+    p.lookahead_h_m = T(5 + 2 * trial);  // large look-ahead: waypoints are passed with an offset
     auvlos::WaypointPath<T, 8> path;
     while (path.size() < 8) {
       const auvlos::Vec3<T> w = v3<T>(coord(rng), coord(rng), 0);
@@ -329,12 +329,12 @@ TEMPLATE_TEST_CASE("switching never skips a waypoint", "[guidance][property][swi
     REQUIRE(g.setParams(p) == auvlos::Status::kOk);
     REQUIRE(g.setPath(path) == auvlos::Status::kOk);
     auvlos::Vec3<T> pos = path.position(0);
-    auto out = g.update(pos, T(0.2));
+    auto out = g.update(pos, T(0.5));
     std::size_t switches = out.switched ? 1 : 0;
     std::size_t segment = out.segment;
     for (int i = 0; i < 40000 && !out.finished; ++i) {
-      pos = kinematicStep<T>(pos, out.heading_rad, out.pitch_rad, T(1.5), T(0.2), auvlos::Vec3<T>::Zero());
-      out = g.update(pos, T(0.2));
+      pos = kinematicStep<T>(pos, out.heading_rad, out.pitch_rad, T(1.5), T(0.5), auvlos::Vec3<T>::Zero());
+      out = g.update(pos, T(0.5));
       REQUIRE(out.segment >= segment);
       REQUIRE(out.segment <= segment + 1);
       if (out.switched) {

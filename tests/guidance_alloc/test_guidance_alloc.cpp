@@ -1,0 +1,204 @@
+// Proof that a guidance tick never allocates: every global operator new and every
+// malloc/calloc/realloc in this executable is counted, and Eigen's runtime no-malloc guard
+// is armed, while 100,000 ticks run. To cover more of the control tick, add its updates to
+// `Tick::step` below; nothing else needs to change.
+//
+// Eigen's guard reports through eigen_assert, which the release build compiles out; it is
+// redirected here to a counter so the check holds in every build type.
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <limits>
+#include <new>
+
+namespace alloc_count {
+bool counting = false;          // count only inside the measured window
+std::size_t allocations = 0;    // operator new and malloc-family calls seen while counting
+std::size_t eigen_refusals = 0; // Eigen heap requests refused by its no-malloc guard
+inline void note() noexcept {
+  if (counting) {
+    ++allocations;
+  }
+}
+}  // namespace alloc_count
+
+#define eigen_assert(x) ((x) ? static_cast<void>(0) : static_cast<void>(++alloc_count::eigen_refusals))
+
+#include <catch2/catch.hpp>
+
+#include "auvlos/guidance/los_guidance.hpp"
+
+// --- counting replacements ------------------------------------------------------------------
+// malloc and friends forward to glibc's internal entry points; sanitizers bring their own
+// allocator, so under them only operator new is counted (it is still routed through malloc).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define AUVLOS_TEST_COUNT_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define AUVLOS_TEST_COUNT_MALLOC 0
+#endif
+#endif
+#if !defined(AUVLOS_TEST_COUNT_MALLOC) && defined(__GLIBC__)
+#define AUVLOS_TEST_COUNT_MALLOC 1
+#endif
+#if !defined(AUVLOS_TEST_COUNT_MALLOC)
+#define AUVLOS_TEST_COUNT_MALLOC 0
+#endif
+
+#if AUVLOS_TEST_COUNT_MALLOC
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* malloc(std::size_t size) {
+  alloc_count::note();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  alloc_count::note();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  alloc_count::note();
+  return __libc_realloc(p, size);
+}
+}
+#endif
+
+namespace {
+void* countedNew(std::size_t size) {
+  alloc_count::note();
+  void* p = std::malloc(size == 0 ? 1 : size);
+  if (p == nullptr) {
+    throw std::bad_alloc();
+  }
+  return p;
+}
+void* countedNewAligned(std::size_t size, std::align_val_t align) {
+  alloc_count::note();
+  const std::size_t a = static_cast<std::size_t>(align);
+  void* p = std::aligned_alloc(a, (size + a - 1) / a * a);
+  if (p == nullptr) {
+    throw std::bad_alloc();
+  }
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return countedNew(size); }
+void* operator new[](std::size_t size) { return countedNew(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  alloc_count::note();
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  alloc_count::note();
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new(std::size_t size, std::align_val_t align) { return countedNewAligned(size, align); }
+void* operator new[](std::size_t size, std::align_val_t align) { return countedNewAligned(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace {
+
+struct Counts {
+  std::size_t allocations{0};
+  std::size_t eigen_refusals{0};
+};
+
+/// Run `body` with both guards armed; return what they saw.
+template <class F>
+Counts countAllocations(F&& body) {
+  alloc_count::allocations = 0;
+  alloc_count::eigen_refusals = 0;
+  Eigen::internal::set_is_malloc_allowed(false);
+  alloc_count::counting = true;
+  body();
+  alloc_count::counting = false;
+  Eigen::internal::set_is_malloc_allowed(true);
+  return Counts{alloc_count::allocations, alloc_count::eigen_refusals};
+}
+
+/// One control tick's worth of core updates on scalar T. Extend `step` with more stages.
+template <class T>
+struct Tick {
+  auvlos::LosGuidance<T, 16> guidance{};
+  auvlos::Vec3<T> pos_ned{auvlos::Vec3<T>::Zero()};
+  T sink{T(0)};  // consumes outputs so nothing is optimised away
+
+  bool setUp(auvlos::LosLaw law) {
+    auvlos::LosParams<T> p;
+    p.horizontal.law = law;
+    p.vertical.law = law;
+    p.horizontal.integral_gain = p.vertical.integral_gain = T(0.5);
+    p.horizontal.adaptive_gain = p.vertical.adaptive_gain = T(0.002);
+    p.switch_rule = auvlos::SwitchRule::kAcceptanceSphere;
+    p.switch_radius_m = T(3);
+    auvlos::WaypointPath<T, 16> path;
+    bool ok = guidance.setParams(p) == auvlos::Status::kOk;
+    for (int i = 0; i < 16; ++i) {  // a zig-zag that climbs and dives
+      const T x = T(60) * T(i);
+      const T y = (i % 2 == 0) ? T(0) : T(40);
+      const T z = (i % 4 < 2) ? T(5) : T(15);
+      ok = ok && path.add(auvlos::Vec3<T>(x, y, z)) == auvlos::Status::kOk;
+    }
+    return ok && guidance.setPath(path) == auvlos::Status::kOk;
+  }
+
+  void step(T dt_s) noexcept {
+    const auvlos::LosOutput<T> out = guidance.update(pos_ned, dt_s);
+    using std::cos;
+    using std::sin;
+    pos_ned += dt_s * out.speed_mps *
+               auvlos::Vec3<T>(cos(out.heading_rad) * cos(out.pitch_rad),
+                               sin(out.heading_rad) * cos(out.pitch_rad), -sin(out.pitch_rad));
+    if (out.finished) {  // start the mission again so every tick does real work
+      guidance.reset();
+      pos_ned.setZero();
+    }
+    sink += out.heading_rad + out.lyapunov;
+  }
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("guidance ticks never allocate", "[guidance][alloc]", float, double) {
+  using T = TestType;
+  for (const auvlos::LosLaw law : {auvlos::LosLaw::kPlain, auvlos::LosLaw::kIntegral, auvlos::LosLaw::kAdaptive}) {
+    Tick<T> tick;
+    REQUIRE(tick.setUp(law));
+    // Bad inputs take the held-output branch; include them in the window too.
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    const Counts counts = countAllocations([&] {
+      for (int i = 0; i < 100000; ++i) {
+        tick.step(T(0.1));
+        if (i % 1000 == 0) {
+          tick.sink += tick.guidance.update(auvlos::Vec3<T>(nan, T(0), T(0)), T(0.1)).heading_rad;
+        }
+      }
+    });
+    CHECK(counts.allocations == 0);
+    CHECK(counts.eigen_refusals == 0);
+    CHECK(std::isfinite(double(tick.sink)));
+  }
+}
+
+TEST_CASE("the allocation counters see an allocation when there is one", "[guidance][alloc]") {
+  // The harness itself must be able to fail: a heap Eigen matrix and a new are both caught.
+  const Counts counts = countAllocations([] {
+    Eigen::MatrixXd m(4, 4);
+    m.setZero();
+    int* volatile p = new int(3);
+    delete p;
+  });
+  // Without the malloc replacement (sanitizer builds) only the new is seen.
+  CHECK(counts.allocations >= (AUVLOS_TEST_COUNT_MALLOC ? 2u : 1u));
+  CHECK(counts.eigen_refusals >= 1);
+}
