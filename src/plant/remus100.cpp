@@ -1,8 +1,8 @@
 // REMUS 100 equations of motion (see include/auvlos/sim/plant/remus100.hpp for references
-// and conventions). Equation numbers "eq. N" refer to the model as written out in the
-// project's plant notes: current (1), relative speeds (2), clipping (3), propeller (4),
-// Coriolis (5), damping (6), hull lift/drag (7), cross-flow drag (8), restoring (9),
-// fins (10), forces (11), acceleration (12), actuator lags (13).
+// and conventions). The comments "Eq. N" number the steps of one evaluation: current (1),
+// relative speeds (2), clipping (3), propeller (4), Coriolis (5), damping (6), hull
+// lift/drag (7), cross-flow drag (8), restoring (9), fins (10), forces (11),
+// acceleration (12), actuator lags (13).
 #include "auvlos/sim/plant/remus100.hpp"
 
 #include <algorithm>

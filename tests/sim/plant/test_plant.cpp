@@ -74,7 +74,7 @@ TEST_CASE("777 rpm gives the mission speed of 1.30 m/s", "[plant]") {
 }
 
 TEST_CASE("steady speeds match the published rpm table", "[plant]") {
-  // remus100.md, measured on the reference implementation (fins at zero, no current).
+  // Published steady speeds of the reference remus100 model (fins at zero, no current).
   const auto [rpm, speed] = GENERATE(table<double, double>({{400.0, 0.660},
                                                             {600.0, 1.001},
                                                             {777.0, 1.2996},

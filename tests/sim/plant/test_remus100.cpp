@@ -120,7 +120,7 @@ TEST_CASE("the plant reproduces the body accelerations of every reference row", 
       checkClose(rate.nu(i), row.at(names[i]));
     }
   }
-  // The rows exercise the braking branch and the current (remus100.md).
+  // The rows exercise the braking branch and the current (see data/README.md).
   CHECK(braking_rows >= 10);
   CHECK(current_rows >= 40);
 }
@@ -240,7 +240,7 @@ TEST_CASE("reverse rpm brakes with the bollard thrust coefficient only", "[plant
   const auto rate0 = stateDerivative(model, coasting, ActuatorCommand{}, Current{});
   const auto rate1 = stateDerivative(model, braking, ActuatorCommand{0.0, 0.0, n}, Current{});
   // Hand-worked: only τ_X = (1 − t) ρ D⁴ KT0 |n| n and τ_K = ρ D⁵ KQ0 |n| n / 10 change
-  // (n/60 in rev/s), mapped through M⁻¹ of the published mass matrix (remus100.md).
+  // (n/60 in rev/s), mapped through M⁻¹ of the published mass matrix (values rounded to 6 decimals).
   const double n_rps = n / 60.0;
   const double d = p.propeller_diameter_m;
   Eigen::Matrix<double, 6, 1> dtau = Eigen::Matrix<double, 6, 1>::Zero();

@@ -120,7 +120,7 @@ PlantVector toVector(const PlantState& state) noexcept;
 /// Unpack the integrator's vector.
 PlantState fromVector(const PlantVector& x) noexcept;
 
-/// One evaluation of the REMUS 100 equations of motion (remus100.md eqs. 1–13, [1], [2]):
+/// One evaluation of the REMUS 100 equations of motion ([1], [2]):
 /// ν̇ = a_c + M⁻¹ (τ + τ_ld + τ_cf − (C(ν_r) + D(U_r)) ν_r − g(η)), η̇ = J(η) ν, and the
 /// first-order actuator lags. Actuator states are clipped to their limits before they make
 /// forces, and the lag rates use the clipped states; commands are clipped too (beyond the
