@@ -19,9 +19,15 @@ set(fw ${AUVLOS_FW_TARGET_NAME})
 set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(fw_linker_script ${fw_dir}/common/mps2.ld)
 
+# Optimisation of every firmware translation unit, whatever CMAKE_BUILD_TYPE says (it comes
+# last on the command line). The committed figures and ceilings are for -O2: -Os measured
+# twice the instructions per tick for 5 % less code.
+set(AUVLOS_FW_OPTIMIZATION -O2 CACHE STRING "Optimisation flag of the firmware images")
+
 # Compile settings of every firmware translation unit: the project's warnings (-Werror with
-# AUVLOS_WERROR, as the fw-* presets set), the build's scalar.
+# AUVLOS_WERROR, as the fw-* presets set), the build's scalar, the optimisation.
 function(auvlos_fw_compile target)
+  target_compile_options(${target} PRIVATE ${AUVLOS_FW_OPTIMIZATION})
   target_include_directories(${target} PRIVATE ${fw_dir})
   target_compile_definitions(${target} PRIVATE AUVLOS_FW_SCALAR=${AUVLOS_FW_SCALAR})
   auvlos_set_warnings(${target})
@@ -59,7 +65,8 @@ foreach(header IN LISTS fw_core_headers)
 endforeach()
 add_library(fw_header_check_${fw} OBJECT ${fw_header_tus})
 target_link_libraries(fw_header_check_${fw} PRIVATE auvlos::core)
-target_compile_options(fw_header_check_${fw} PRIVATE ${AUVLOS_WARNING_FLAGS} -Werror)
+target_compile_options(fw_header_check_${fw} PRIVATE ${AUVLOS_FW_OPTIMIZATION} ${AUVLOS_WARNING_FLAGS}
+                       -Werror)
 
 # Images: the example (what a vehicle port copies), the semihosting test image, two canaries.
 auvlos_fw_image(fw_example_${fw} example/main.cpp example/board_stub.cpp)

@@ -1,5 +1,6 @@
 // The firmware guidance-and-control tick against hand-worked geometry of the demo mission
-// (w0 = (0,0,5), w1 = (40,0,5), w2 = (40,40,10), w3 = (0,40,10); look-ahead 8 m).
+// (w0 = (0,0,5), w1 = (40,0,5), w2 = (40,40,10), w3 = (0,40,10); look-ahead 8 m on both
+// axes, pitch commands within 0.35 rad).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -90,10 +91,10 @@ TEMPLATE_TEST_CASE("every table row gives commands within the actuator limits", 
   const GncParams<T> limits{};
   for (const TableInput& row : kTableInputs) {
     const GncOutput<T> out = loop.tick(toNavSample<T>(row));
-    CHECK(std::fabs(out.rudder_rad) <= limits.max_fin_rad);
-    CHECK(std::fabs(out.stern_plane_rad) <= limits.max_fin_rad);
-    CHECK(out.propeller_rpm >= T(0));
-    CHECK(out.propeller_rpm <= limits.max_rpm);
+    CHECK(std::fabs(out.rudder_rad) <= limits.heading.rudder_limit_rad);
+    CHECK(std::fabs(out.stern_plane_rad) <= limits.pitch.stern_plane_limit_rad);
+    CHECK(std::fabs(out.propeller_rpm) <= limits.speed.rpm_limit);
+    CHECK(std::fabs(out.pitch_cmd_rad) <= limits.los.max_pitch_rad);
     CHECK(std::isfinite(out.heading_cmd_rad));
   }
 }

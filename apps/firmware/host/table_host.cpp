@@ -24,8 +24,8 @@ template <class T>
 std::vector<std::string> hostTable() {
   std::vector<std::string> lines;
   char storage[kTableLineCapacity];
-  GncLoop<T> loop;
-  Mission<T> mission;
+  static GncLoop<T> loop;      // static: zero-initialised storage, as on the target
+  static Mission<T> mission;
   if (makeDemoMission(mission) != auvlos::Status::kOk ||
       loop.setParams(GncParams<T>{}) != auvlos::Status::kOk ||
       loop.setMission(mission) != auvlos::Status::kOk) {
