@@ -1,4 +1,4 @@
-// Proof that a guidance tick never allocates: every global operator new and every
+// Proof that guidance ticks and whole guidance-and-control ticks never allocate: every global operator new and every
 // malloc/calloc/realloc in this executable is counted, and Eigen's runtime no-malloc guard
 // is armed, while 100,000 ticks run. To cover more of the control tick, add its updates to
 // `Tick::step` below; nothing else needs to change.
@@ -26,7 +26,9 @@ inline void note() noexcept {
 
 #include <catch2/catch.hpp>
 
+#include "auvlos/autopilot/path_follower.hpp"
 #include "auvlos/guidance/los_guidance.hpp"
+#include "autopilot/kinematic_vehicle.hpp"
 
 // --- counting replacements ------------------------------------------------------------------
 // malloc and friends forward to glibc's internal entry points; sanitizers bring their own
@@ -167,7 +169,64 @@ struct Tick {
   }
 };
 
+/// The whole guidance-and-control tick (PathFollower) flying a reduced vehicle model.
+template <class T>
+struct FullTick {
+  auvlos::PathFollower<T, 16> follower{};
+  test_vehicle::Vehicle<T> vehicle{};
+  T sink{T(0)};
+
+  bool setUp(auvlos::HeadingLaw heading_law, auvlos::VerticalControl vertical) {
+    auvlos::PathFollowerParams<T> p;
+    p.guidance.horizontal.law = auvlos::LosLaw::kAdaptive;
+    p.guidance.horizontal.adaptive_gain = T(0.002);
+    p.control.heading_law = heading_law;
+    p.control.vertical = vertical;
+    auvlos::WaypointPath<T, 16> path;
+    bool ok = follower.setParams(p) == auvlos::Status::kOk;
+    for (int i = 0; i < 16; ++i) {
+      ok = ok && path.add(auvlos::Vec3<T>(T(80) * T(i), (i % 2 == 0) ? T(0) : T(50), (i % 4 < 2) ? T(5) : T(15))) ==
+                     auvlos::Status::kOk;
+    }
+    vehicle.nav.surge_mps = T(1.3);
+    return ok && follower.setPath(path) == auvlos::Status::kOk;
+  }
+
+  void step(T dt_s) noexcept {
+    const auvlos::PathFollowerOutput<T> out = follower.update(vehicle.nav, dt_s);
+    vehicle.step(out.command, dt_s, 1);
+    if (out.guidance.finished) {
+      follower.reset();
+      vehicle.nav = auvlos::NavState<T>{};
+    }
+    sink += out.command.rudder_rad + out.command.rpm + out.guidance.lyapunov;
+  }
+};
+
 }  // namespace
+
+TEMPLATE_TEST_CASE("full guidance and control ticks never allocate", "[autopilot][alloc]", float, double) {
+  using T = TestType;
+  for (const auto law : {auvlos::HeadingLaw::kSmc, auvlos::HeadingLaw::kLqr}) {
+    for (const auto vertical : {auvlos::VerticalControl::kPitch, auvlos::VerticalControl::kDepth}) {
+      FullTick<T> tick;
+      REQUIRE(tick.setUp(law, vertical));
+      auvlos::NavState<T> bad;
+      bad.yaw_rate_radps = std::numeric_limits<T>::quiet_NaN();
+      const Counts counts = countAllocations([&] {
+        for (int i = 0; i < 100000; ++i) {
+          tick.step(T(0.05));
+          if (i % 1000 == 0) {
+            tick.sink += tick.follower.update(bad, T(0.05)).command.rudder_rad;
+          }
+        }
+      });
+      CHECK(counts.allocations == 0);
+      CHECK(counts.eigen_refusals == 0);
+      CHECK(std::isfinite(double(tick.sink)));
+    }
+  }
+}
 
 TEMPLATE_TEST_CASE("guidance ticks never allocate", "[guidance][alloc]", float, double) {
   using T = TestType;

@@ -25,7 +25,12 @@ class WaypointPath {
  public:
   static constexpr T kDefaultMinSegmentLength{T(1e-3)};  ///< shorter is degenerate [m]
 
-  constexpr WaypointPath() noexcept = default;
+  /// An empty path. Unused capacity is zeroed so that copies never read indeterminate values.
+  WaypointPath() noexcept {
+    for (Vec3<T>& p : pos_ned_) {
+      p.setZero();
+    }
+  }
 
   /// Append a waypoint without its own speed (the guidance default applies).
   /// @param pos_ned waypoint position in NED [m]
@@ -117,7 +122,7 @@ class WaypointPath {
     return Status::kOk;
   }
 
-  std::array<Vec3<T>, N> pos_ned_{};                  ///< waypoint positions, NED [m]
+  std::array<Vec3<T>, N> pos_ned_;                    ///< waypoint positions, NED [m]
   std::array<T, N> speed_mps_{};                      ///< per-waypoint speed, kNoSpeed if none [m/s]
   std::size_t size_{0};                               ///< number of stored waypoints
   T min_segment_length_{kDefaultMinSegmentLength};    ///< minimum spacing [m]

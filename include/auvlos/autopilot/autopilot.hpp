@@ -1,0 +1,217 @@
+/// @file
+/// The controller stage of one tick: heading (SMC or LQR), pitch (SMC, optionally fed by a
+/// depth-hold outer loop) and surge speed, from an attitude reference and a navigation state
+/// to saturated actuator commands. Allocation-free; float and double.
+///
+/// Pipeline (design.md, "Data flow"): reference + navigation -> [depth hold -> theta_d] ->
+/// heading law -> pitch SMC -> speed controller -> commands. Each stage is a controller of
+/// `include/auvlos/control/`; this class only selects and chains them.
+///
+/// Sign conventions: rudder delta_r > 0 turns to starboard (r > 0); stern plane delta_s > 0
+/// pitches the nose down; theta > 0 is nose up; depth z > 0 down.
+#pragma once
+
+#include <cstdint>
+
+#include "auvlos/control/depth_hold.hpp"
+#include "auvlos/control/heading_smc.hpp"
+#include "auvlos/control/lqr_heading.hpp"
+#include "auvlos/control/pitch_smc.hpp"
+#include "auvlos/control/speed_controller.hpp"
+#include "auvlos/math/finite.hpp"
+#include "auvlos/status.hpp"
+#include "auvlos/types.hpp"
+
+namespace auvlos {
+
+/// The navigation state one tick needs, as a navigation filter delivers it.
+template <class T>
+struct NavState {
+  Vec3<T> pos_ned{Vec3<T>::Zero()};  ///< position in NED [m]
+  T roll_rad{T(0)};                  ///< phi [rad]
+  T pitch_rad{T(0)};                 ///< theta, > 0 nose up [rad]
+  T heading_rad{T(0)};               ///< psi, 0 north, > 0 clockwise from above [rad]
+  T surge_mps{T(0)};                 ///< u, body-x velocity through the water or ground [m/s]
+  T pitch_rate_radps{T(0)};          ///< q, body pitch rate [rad/s]
+  T yaw_rate_radps{T(0)};            ///< r, body yaw rate [rad/s]
+};
+
+/// True when every field of a navigation state is finite.
+template <class T>
+bool isFinite(const NavState<T>& nav) noexcept {
+  return isFinite(nav.pos_ned) && allFinite(nav.roll_rad, nav.pitch_rad, nav.heading_rad, nav.surge_mps,
+                                            nav.pitch_rate_radps, nav.yaw_rate_radps);
+}
+
+/// What the controllers are asked to track this tick.
+template <class T>
+struct AttitudeReference {
+  T heading_rad{T(0)};  ///< psi_d [rad]
+  T pitch_rad{T(0)};    ///< theta_d, > 0 nose up [rad] (used in VerticalControl::kPitch)
+  T depth_m{T(0)};      ///< z_d, > 0 down [m] (used in VerticalControl::kDepth)
+  T speed_mps{T(0)};    ///< u_d [m/s]
+};
+
+/// Which heading law closes the yaw loop.
+enum class HeadingLaw : std::uint8_t {
+  kSmc,  ///< integral sliding mode on the Nomoto model (the seed's choice)
+  kLqr,  ///< LQR on the discretised Nomoto model (the seed's abstract)
+};
+
+/// What the vertical loop tracks.
+enum class VerticalControl : std::uint8_t {
+  kPitch,  ///< theta_d from guidance (LOS) straight into the pitch SMC
+  kDepth,  ///< depth hold: depth error -> bounded theta_d -> pitch SMC
+};
+
+/// Parameters of every stage; validated together by `Autopilot::setParams`.
+template <class T>
+struct AutopilotParams {
+  HeadingLaw heading_law{HeadingLaw::kSmc};                 ///< yaw-loop law
+  typename HeadingSmc<T>::Params heading_smc{};             ///< used with HeadingLaw::kSmc
+  typename LqrHeading<T>::Params heading_lqr{};             ///< used with HeadingLaw::kLqr
+  VerticalControl vertical{VerticalControl::kPitch};        ///< vertical-loop mode
+  typename DepthHold<T>::Params depth{};                    ///< used with VerticalControl::kDepth
+  typename PitchSmc<T>::Params pitch{};                     ///< pitch SMC
+  typename SpeedController<T>::Params speed{};              ///< propeller speed control
+};
+
+/// Saturated actuator commands of one tick.
+template <class T>
+struct ActuatorCommand {
+  T rudder_rad{T(0)};       ///< delta_r,c, > 0 turns to starboard [rad]
+  T stern_plane_rad{T(0)};  ///< delta_s,c, > 0 pitches the nose down [rad]
+  T rpm{T(0)};              ///< n_c, propeller speed [rpm]
+  T pitch_cmd_rad{T(0)};    ///< theta_d the pitch SMC tracked (from guidance or depth hold) [rad]
+  bool rudder_saturated{false};       ///< the rudder limit was active
+  bool stern_plane_saturated{false};  ///< the stern-plane limit was active
+  bool rpm_saturated{false};          ///< the propeller limit was active
+  Status status{Status::kNotInitialized};  ///< kOk, or why the previous command is held
+};
+
+/// Heading, pitch/depth and speed control as one stage.
+/// Invariant: the stored parameters were accepted by every selected controller.
+template <class T>
+class Autopilot {
+  static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
+
+ public:
+  /// Validate and take every stage's parameters; on error nothing changes.
+  /// @return kOk, or the first failing stage's status (kInvalidParameter, kNonFiniteInput,
+  ///         kNotConverged for an LQR whose Riccati iteration did not converge)
+  [[nodiscard]] Status setParams(const AutopilotParams<T>& p) noexcept {
+    if (p.heading_law != HeadingLaw::kSmc && p.heading_law != HeadingLaw::kLqr) {
+      return Status::kInvalidParameter;
+    }
+    if (p.vertical != VerticalControl::kPitch && p.vertical != VerticalControl::kDepth) {
+      return Status::kInvalidParameter;
+    }
+    // Configure copies first so that a failure in a later stage changes nothing.
+    HeadingSmc<T> heading_smc;
+    LqrHeading<T> heading_lqr;
+    DepthHold<T> depth;
+    PitchSmc<T> pitch;
+    SpeedController<T> speed;
+    Status s = p.heading_law == HeadingLaw::kSmc ? heading_smc.setParams(p.heading_smc)
+                                                 : heading_lqr.setParams(p.heading_lqr);
+    s = s == Status::kOk && p.vertical == VerticalControl::kDepth ? depth.setParams(p.depth) : s;
+    s = s == Status::kOk ? pitch.setParams(p.pitch) : s;
+    s = s == Status::kOk ? speed.setParams(p.speed) : s;
+    if (s != Status::kOk) {
+      return s;
+    }
+    params_ = p;
+    heading_smc_ = heading_smc;
+    heading_lqr_ = heading_lqr;
+    depth_ = depth;
+    pitch_ = pitch;
+    speed_ = speed;
+    configured_ = true;
+    return Status::kOk;
+  }
+
+  /// Back to zero integrators and reference-model states; keeps the parameters.
+  void reset() noexcept {
+    heading_smc_.reset();
+    heading_lqr_.reset();
+    depth_.reset();
+    pitch_.reset();
+    speed_.reset();
+    last_ = ActuatorCommand<T>{};
+    last_.status = configured_ ? Status::kOk : Status::kNotInitialized;
+  }
+
+  /// One control step.
+  /// @param ref what to track (heading, pitch or depth, speed)
+  /// @param nav navigation state
+  /// @param dt_s time since the previous step, > 0 [s]
+  /// @return saturated commands; on bad input the previous command with the failing status
+  ActuatorCommand<T> update(const AttitudeReference<T>& ref, const NavState<T>& nav, T dt_s) noexcept {
+    if (!configured_) {
+      return held(Status::kNotInitialized);
+    }
+    if (!isFinite(nav) || !allFinite(ref.heading_rad, ref.pitch_rad, ref.depth_m, ref.speed_mps, dt_s)) {
+      return held(Status::kNonFiniteInput);
+    }
+    if (!(dt_s > T(0))) {
+      return held(Status::kInvalidParameter);
+    }
+    ActuatorCommand<T> out;
+    Status status = Status::kOk;
+    const auto worst = [&status](Status s) noexcept { status = status == Status::kOk ? s : status; };
+
+    if (params_.heading_law == HeadingLaw::kLqr) {
+      const auto h = heading_lqr_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
+      out.rudder_rad = h.rudder_rad;
+      out.rudder_saturated = h.saturated;
+      worst(h.status);
+    } else {
+      const auto h = heading_smc_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
+      out.rudder_rad = h.rudder_rad;
+      out.rudder_saturated = h.saturated;
+      worst(h.status);
+    }
+
+    out.pitch_cmd_rad = ref.pitch_rad;
+    if (params_.vertical == VerticalControl::kDepth) {
+      const auto d = depth_.update(ref.depth_m, nav.pos_ned.z(), dt_s);
+      out.pitch_cmd_rad = d.pitch_cmd_rad;
+      worst(d.status);
+    }
+    const auto q = pitch_.update(out.pitch_cmd_rad, nav.pitch_rad, nav.pitch_rate_radps, dt_s);
+    out.stern_plane_rad = q.stern_plane_rad;
+    out.stern_plane_saturated = q.saturated;
+    worst(q.status);
+
+    const auto u = speed_.update(ref.speed_mps, nav.surge_mps, dt_s);
+    out.rpm = u.rpm;
+    out.rpm_saturated = u.saturated;
+    worst(u.status);
+
+    out.status = status;
+    last_ = out;
+    return out;
+  }
+
+  [[nodiscard]] const AutopilotParams<T>& params() const noexcept { return params_; }
+  /// The last command returned by a valid update.
+  [[nodiscard]] const ActuatorCommand<T>& lastCommand() const noexcept { return last_; }
+
+ private:
+  ActuatorCommand<T> held(Status status) const noexcept {
+    ActuatorCommand<T> out = last_;
+    out.status = status;
+    return out;
+  }
+
+  AutopilotParams<T> params_{};      ///< accepted parameters
+  bool configured_{false};           ///< setParams has succeeded once
+  HeadingSmc<T> heading_smc_{};      ///< yaw loop, HeadingLaw::kSmc
+  LqrHeading<T> heading_lqr_{};      ///< yaw loop, HeadingLaw::kLqr
+  DepthHold<T> depth_{};             ///< depth outer loop, VerticalControl::kDepth
+  PitchSmc<T> pitch_{};              ///< pitch loop
+  SpeedController<T> speed_{};       ///< propeller loop
+  ActuatorCommand<T> last_{};        ///< last valid command (held on bad input)
+};
+
+}  // namespace auvlos

@@ -1,0 +1,121 @@
+// Tests for include/auvlos/autopilot/path_follower.hpp: the whole guidance-and-control tick.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "auvlos/autopilot/path_follower.hpp"
+#include "autopilot/kinematic_vehicle.hpp"
+
+using auvlos::Status;
+
+namespace {
+
+template <class T>
+auvlos::WaypointPath<T, 8> threeLegs() {
+  // Three consecutive legs, a turn to starboard, a dive, a turn to port.
+  auvlos::WaypointPath<T, 8> path;
+  REQUIRE(path.add(auvlos::Vec3<T>(0, 0, 5)) == Status::kOk);
+  REQUIRE(path.add(auvlos::Vec3<T>(150, 0, 5)) == Status::kOk);
+  REQUIRE(path.add(auvlos::Vec3<T>(250, 120, 15)) == Status::kOk);
+  REQUIRE(path.add(auvlos::Vec3<T>(400, 120, 15), T(1.0)) == Status::kOk);
+  return path;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("the path follower flies a mismatched vehicle through every waypoint", "[autopilot][follower]",
+                   float, double) {
+  using T = TestType;
+  auvlos::PathFollower<T, 8> follower;
+  auvlos::PathFollowerParams<T> p;
+  p.guidance.lookahead_h_m = T(15);
+  p.guidance.lookahead_v_m = T(15);
+  REQUIRE(follower.setParams(p) == Status::kOk);
+  REQUIRE(follower.setPath(threeLegs<T>()) == Status::kOk);
+
+  test_vehicle::Vehicle<T> v;
+  v.nav.pos_ned = auvlos::Vec3<T>(0, -20, 5);  // start 20 m to port of the first leg
+  v.nav.surge_mps = T(1.3);
+  const T dt = T(0.05);
+  std::size_t last_segment = 0;
+  T worst_late_cross_track = T(0);
+  bool finished = false;
+  for (int i = 0; i < 20000 && !finished; ++i) {  // at most 1000 s
+    const auvlos::PathFollowerOutput<T> out = follower.update(v.nav, dt);
+    REQUIRE(isValid(out.status));
+    REQUIRE(out.guidance.segment >= last_segment);
+    REQUIRE(out.guidance.segment <= last_segment + 1);  // never skips a waypoint
+    last_segment = out.guidance.segment;
+    finished = out.guidance.finished;
+    // The last leg carries its own speed: the speed command follows it.
+    if (out.guidance.segment == 2) {
+      REQUIRE(out.reference.speed_mps == T(1.0));
+      if (out.guidance.along_track_fraction > T(0.5)) {
+        worst_late_cross_track = std::max(worst_late_cross_track, T(std::fabs(out.guidance.cross_track_m)));
+      }
+    }
+    v.step(out.command, dt);
+  }
+  CHECK(finished);
+  CHECK(last_segment == 2);
+  CHECK(worst_late_cross_track < T(1.0));
+  CHECK((v.nav.pos_ned - auvlos::Vec3<T>(400, 120, 15)).norm() < T(3));
+}
+
+TEMPLATE_TEST_CASE("depth hold in the follower tracks the leg's depth profile", "[autopilot][follower][depth]",
+                   float, double) {
+  using T = TestType;
+  auvlos::PathFollower<T, 8> follower;
+  auvlos::PathFollowerParams<T> p;
+  p.control.vertical = auvlos::VerticalControl::kDepth;
+  REQUIRE(follower.setParams(p) == Status::kOk);
+  auvlos::WaypointPath<T, 8> path;
+  REQUIRE(path.add(auvlos::Vec3<T>(0, 0, 0)) == Status::kOk);
+  REQUIRE(path.add(auvlos::Vec3<T>(100, 0, 20)) == Status::kOk);
+  REQUIRE(follower.setPath(path) == Status::kOk);
+  auvlos::NavState<T> nav;
+  // p* = (26 * 100 + 0 * 20) / (100^2 + 20^2) = 0.25: a quarter along the leg, depth 5 m.
+  nav.pos_ned = auvlos::Vec3<T>(26, 0, 0);
+  const auto out = follower.update(nav, T(0.05));
+  REQUIRE(out.status == Status::kOk);
+  CHECK(std::fabs(out.reference.depth_m - T(5)) < T(1e-4));
+  CHECK(out.command.pitch_cmd_rad < T(0));  // too shallow: nose down
+  nav.pos_ned = auvlos::Vec3<T>(-40, 0, 3);  // before the leg: clamped to its start depth
+  CHECK(follower.update(nav, T(0.05)).reference.depth_m == T(0));
+}
+
+TEMPLATE_TEST_CASE("the follower reports bad input and holds a finite command", "[autopilot][follower][bad-input]",
+                   float, double) {
+  using T = TestType;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  auvlos::PathFollower<T, 8> follower;
+  auvlos::NavState<T> nav;
+  nav.surge_mps = T(1.3);
+  CHECK(follower.update(nav, T(0.05)).status == Status::kNotInitialized);  // no path yet
+  REQUIRE(follower.setParams({}) == Status::kOk);
+  CHECK(follower.update(nav, T(0.05)).status == Status::kNotInitialized);
+  REQUIRE(follower.setPath(threeLegs<T>()) == Status::kOk);
+
+  const auto good = follower.update(nav, T(0.05));
+  REQUIRE(good.status == Status::kOk);
+  auvlos::NavState<T> bad = nav;
+  bad.pos_ned.x() = nan;
+  const auto held = follower.update(bad, T(0.05));
+  CHECK(held.status == Status::kNonFiniteInput);
+  CHECK(held.command.rudder_rad == good.command.rudder_rad);
+  CHECK(held.guidance.heading_rad == good.guidance.heading_rad);
+  CHECK(std::isfinite(held.command.rpm));
+  CHECK(follower.update(nav, T(-1)).status == Status::kInvalidParameter);
+  bad = nav;
+  bad.heading_rad = std::numeric_limits<T>::infinity();
+  CHECK(follower.update(bad, T(0.05)).status == Status::kNonFiniteInput);
+
+  auvlos::PathFollowerParams<T> invalid;
+  invalid.guidance.lookahead_h_m = T(0);
+  CHECK(follower.setParams(invalid) == Status::kInvalidParameter);
+  invalid = {};
+  invalid.control.pitch.stern_plane_limit_rad = T(-1);
+  CHECK(follower.setParams(invalid) == Status::kInvalidParameter);
+  CHECK(follower.update(nav, T(0.05)).status == Status::kOk);  // still flying on the old set
+}
