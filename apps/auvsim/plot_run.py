@@ -438,6 +438,8 @@ def fig_plan(log, sc, summary, out_dir):
         rule = {"along_track": "along-track (switch when the leg is passed)",
                 "radius": "remaining along-track distance <= R", "sphere": "sphere of radius R"}
         extra = f"\nwaypoint switching: {rule.get(sc['switching'], sc['switching'])}"
+    elif sc["goal"] is not None:
+        extra = "\nplanned waypoints not in the inputs (a scenario.json with them draws them)"
     ax.set_title(run_title(summary, "Plan view, north up") + extra)
     ax.legend(loc="best", fontsize=8, framealpha=0.9)
     fig.tight_layout()
