@@ -108,6 +108,9 @@ add_test(NAME "${p}a fault ends the QEMU run with failure"
                  -P ${fw_dir}/cmake/run_qemu.cmake)
 set_tests_properties("${p}a fault ends the QEMU run with failure" PROPERTIES WILL_FAIL TRUE)
 
+add_test(NAME "${p}example image runs its interrupt-driven loop under QEMU"
+         COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_example_${fw}>
+                 -P ${fw_dir}/cmake/run_qemu.cmake)
 add_test(NAME "${p}table image runs under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_table_${fw}>
                  -DOUTPUT=${fw_table_out} -P ${fw_dir}/cmake/run_qemu.cmake)

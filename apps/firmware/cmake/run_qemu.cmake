@@ -13,7 +13,7 @@ foreach(v QEMU MACHINE CPU IMAGE)
 endforeach()
 execute_process(
   COMMAND ${QEMU} -M ${MACHINE} -cpu ${CPU} -nographic -monitor none -serial none
-          -semihosting-config enable=on,target=native -icount shift=0 -kernel ${IMAGE}
+          -semihosting-config enable=on,target=native -icount shift=0,sleep=off -kernel ${IMAGE}
   OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 60)
 if(OUTPUT)
   file(WRITE ${OUTPUT} "${out}${err}")  # semihosting writes to stderr
