@@ -41,6 +41,11 @@ inline const Choices<HeadingLaw>& choices<HeadingLaw>() {
   return c;
 }
 template <>
+inline const Choices<VerticalControl>& choices<VerticalControl>() {
+  static const Choices<VerticalControl> c{{"pitch", VerticalControl::kPitch}, {"depth", VerticalControl::kDepth}};
+  return c;
+}
+template <>
 inline const Choices<Integrator>& choices<Integrator>() {
   static const Choices<Integrator> c{{"rk4", Integrator::kRk4}, {"dopri5", Integrator::kDopri5}};
   return c;

@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "auvlos/sim/scenario/core_params.hpp"
 #include "choices.hpp"
 
 namespace auvlos::sim {
@@ -23,6 +24,7 @@ const char* toString(GuidanceLaw v) noexcept { return detail::nameOf(v); }
 const char* toString(HeadingLaw v) noexcept { return detail::nameOf(v); }
 const char* toString(Integrator v) noexcept { return detail::nameOf(v); }
 const char* toString(FieldShape v) noexcept { return detail::nameOf(v); }
+const char* toString(VerticalControl v) noexcept { return detail::nameOf(v); }
 
 namespace {
 
@@ -96,6 +98,12 @@ class Context {
   std::string where(const std::string& key, int line) const {
     for (const auto& [okey, text] : overrides_) {
       if (key == okey || key.rfind(okey + ".", 0) == 0 || key.rfind(okey + "[", 0) == 0) {
+        return origin_ + ": --set " + text + ": ";
+      }
+    }
+    // A section blamed as a whole (a core refusal) names an override of a key inside it.
+    for (const auto& [okey, text] : overrides_) {
+      if (okey.rfind(key + ".", 0) == 0 && lines_.count(okey) == 0) {
         return origin_ + ": --set " + text + ": ";
       }
     }
@@ -374,6 +382,24 @@ void smcKeys(std::vector<Entry>& t, const std::string& prefix, Ref<SmcGains> gai
                      axis + " boundary-layer thickness phi"));
 }
 
+/// The keys of an angle reference model under `prefix` (rates in deg/s in the file).
+void referenceKeys(std::vector<Entry>& t, const std::string& prefix, Ref<ReferenceConfig> ref,
+                   const std::string& axis) {
+  const auto field = [ref](double ReferenceConfig::*m) -> Ref<double> {
+    return [ref, m](Scenario& s) -> double& { return ref(s).*m; };
+  };
+  t.push_back(number(prefix + ".natural_frequency_radps", "rad/s", positive(),
+                     field(&ReferenceConfig::natural_frequency_radps), axis + " reference model natural frequency"));
+  t.push_back(number(prefix + ".damping_ratio", "-", positive(), field(&ReferenceConfig::damping_ratio),
+                     axis + " reference model damping ratio"));
+  t.push_back(degrees(prefix + ".rate_limit_deg_s", openClosed(0, 90), field(&ReferenceConfig::rate_limit_radps),
+                      axis + " reference model rate limit"));
+  t.back().doc.unit = "deg/s";
+  t.push_back(degrees(prefix + ".accel_limit_deg_s2", openClosed(0, 90),
+                      field(&ReferenceConfig::accel_limit_radps2), axis + " reference model acceleration limit"));
+  t.back().doc.unit = "deg/s^2";
+}
+
 #define AUVLOS_REF(member) [](Scenario& s) -> auto& { return s.member; }
 
 const std::vector<Entry>& schema() {
@@ -451,6 +477,18 @@ const std::vector<Entry>& schema() {
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.planner.max_steps = static_cast<int>(parseInteger(n, k, c, closed(1, 1e6)));
                  }});
+    t.push_back({{"planner.stall_window_steps", "integer", "-", std::to_string(defaults().planner.stall_window_steps),
+                  "[2, 1000000]", "stall check: steps per window W"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.planner.stall_window_steps = static_cast<int>(parseInteger(n, k, c, closed(2, 1e6)));
+                 }});
+    t.push_back(number("planner.stall_fraction", "-", Range{0, 1, true, true}, AUVLOS_REF(planner.stall_fraction),
+                       "stalled when the net displacement over a window is below this times W * step_m"));
+    t.push_back(degrees("planner.max_heading_change_deg", openClosed(0, 180),
+                        AUVLOS_REF(planner.max_heading_change_rad), "streamline turn that starts a new waypoint"));
+    t.push_back(number("planner.min_segment_m", "m", positive(), AUVLOS_REF(planner.min_segment_m),
+                       "shortest planned segment (capped at waypoint_spacing_m)"));
     t.push_back(required(choice<FieldShape>("path_field.shape", AUVLOS_REF(path_field.shape),
                                             "vector field: straight line or circular orbit")));
     t.push_back(vec3("path_field.origin_ned_m", AUVLOS_REF(path_field.origin_ned_m),
@@ -469,7 +507,15 @@ const std::vector<Entry>& schema() {
     t.push_back(number("speed_mps", "m/s", openClosed(0, 2.5), AUVLOS_REF(speed_mps), "desired surge speed u_d"));
     // guidance
     t.push_back(choice<GuidanceLaw>("guidance.law", AUVLOS_REF(guidance.law),
-                                    "LOS, integral LOS or adaptive LOS (current compensation)"));
+                                    "LOS, integral LOS or adaptive LOS (current compensation); both axes "
+                                    "unless vertical_law is given"));
+    t.push_back(withDefaultText(choice<GuidanceLaw>("guidance.vertical_law", AUVLOS_REF(guidance.vertical_law),
+                                                    "law of the vertical axis (overrides guidance.law there)"),
+                                "guidance.law"));
+    t.back().parse = [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+      s.guidance.vertical_law = parseChoice<GuidanceLaw>(n, k, c);
+      s.guidance.has_vertical_law = true;
+    };
     t.push_back(number("guidance.lookahead_m", "m", positive(), AUVLOS_REF(guidance.los.lookahead_h_m),
                        "horizontal look-ahead distance Delta_h"));
     t.push_back(number("guidance.lookahead_vertical_m", "m", positive(), AUVLOS_REF(guidance.los.lookahead_v_m),
@@ -504,6 +550,9 @@ const std::vector<Entry>& schema() {
     t.push_back(number("guidance.monitor.progress_time_s", "s", nonNegative(),
                        AUVLOS_REF(guidance.los.divergence.progress_time_s), "divergence: persistence of a stall"));
     // control
+    t.push_back(choice<VerticalControl>("control.vertical", AUVLOS_REF(control.vertical),
+                                        "vertical loop: pitch command from guidance, or depth hold on the "
+                                        "path's depth (control.depth)"));
     t.push_back(choice<HeadingLaw>("control.heading.law", AUVLOS_REF(control.heading.law),
                                    "heading controller: sliding mode or LQR"));
     t.push_back(number("control.heading.nomoto_gain_1ps", "1/s", positive(),
@@ -511,15 +560,30 @@ const std::vector<Entry>& schema() {
     t.push_back(number("control.heading.nomoto_time_constant_s", "s", positive(),
                        AUVLOS_REF(control.heading.nomoto_time_constant_s), "Nomoto time constant T"));
     smcKeys(t, "control.heading.smc", [](Scenario& s) -> SmcGains& { return s.control.heading.smc; }, "heading");
+    t.push_back(number("control.heading.lqr.q_heading", "1/rad^2", positive(),
+                       AUVLOS_REF(control.heading.lqr.q_heading_per_rad2), "LQR weight on the heading error squared"));
+    t.push_back(number("control.heading.lqr.q_rate", "1/(rad/s)^2", nonNegative(),
+                       AUVLOS_REF(control.heading.lqr.q_rate_per_radps2), "LQR weight on the yaw-rate error squared"));
+    t.push_back(number("control.heading.lqr.q_integral", "1/(rad s)^2", nonNegative(),
+                       AUVLOS_REF(control.heading.lqr.q_integral_per_rad2s2),
+                       "LQR weight on the heading-error integral squared (0: no integral state)"));
+    t.push_back(number("control.heading.lqr.r_rudder", "1/rad^2", positive(),
+                       AUVLOS_REF(control.heading.lqr.r_rudder_per_rad2), "LQR weight on the rudder angle squared"));
+    referenceKeys(t, "control.heading.reference",
+                  [](Scenario& s) -> ReferenceConfig& { return s.control.heading.reference; }, "heading");
     t.push_back(number("control.pitch.pitch_gain_1ps", "1/s", positive(), AUVLOS_REF(control.pitch.pitch_gain_1ps),
                        "pitch model gain K_theta (nose-down rate per stern-plane angle)"));
     t.push_back(number("control.pitch.pitch_time_constant_s", "s", positive(),
                        AUVLOS_REF(control.pitch.pitch_time_constant_s), "pitch model time constant T_theta"));
     smcKeys(t, "control.pitch.smc", [](Scenario& s) -> SmcGains& { return s.control.pitch.smc; }, "pitch");
+    referenceKeys(t, "control.pitch.reference",
+                  [](Scenario& s) -> ReferenceConfig& { return s.control.pitch.reference; }, "pitch");
     t.push_back(number("control.depth.look_ahead_m", "m", positive(), AUVLOS_REF(control.depth.look_ahead_m),
                        "depth hold: depth error that asks for 45 deg (before the limit)"));
     t.push_back(degrees("control.depth.max_pitch_deg", openClosed(0, 60), AUVLOS_REF(control.depth.max_pitch_rad),
                         "depth hold: pitch command limit"));
+    t.push_back(number("control.depth.integral_gain_1ps", "1/s", nonNegative(),
+                       AUVLOS_REF(control.depth.integral_gain_1ps), "depth hold: integral gain (0: none)"));
     t.push_back(number("control.speed.feedforward_slope_rpm_per_mps", "rpm/(m/s)", positive(),
                        AUVLOS_REF(control.speed.feedforward_slope_rpm_per_mps), "steady-state rpm map slope a"));
     t.push_back(number("control.speed.feedforward_offset_rpm", "rpm", any(),
@@ -770,6 +834,9 @@ Scenario load(Node root, const std::string& origin, const std::string& stem,
   walk(root, "", s, ctx);
   checkRequired(ctx);
   checkCrossKeys(s, ctx);
+  if (const auto refused = checkCoreParams(s)) {
+    ctx.failAt(refused->key, refused->what);
+  }
   if (s.name.empty()) {
     s.name = stem;
   }

@@ -8,15 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "auvlos/control/heading_smc.hpp"
-#include "auvlos/control/lqr_heading.hpp"
-#include "auvlos/control/pitch_smc.hpp"
-#include "auvlos/control/speed_controller.hpp"
-#include "auvlos/field/line_field.hpp"
-#include "auvlos/field/orbit_field.hpp"
-#include "auvlos/field/potential_field.hpp"
-#include "auvlos/guidance/los_guidance.hpp"
-#include "auvlos/planner/field_planner.hpp"
+#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/plant/plant.hpp"
 
 namespace auvlos::sim {
@@ -39,7 +32,7 @@ int exitCode(MissionStatus s) noexcept { return s == MissionStatus::kCompleted ?
 namespace {
 
 using Path = WaypointPath<double, kSimMaxWaypoints>;
-constexpr std::size_t kMaxObstacles = 16;
+using Follower = PathFollower<double, kSimMaxWaypoints>;
 
 void require(Status s, const char* what) {
   if (s != Status::kOk) {
@@ -47,50 +40,19 @@ void require(Status s, const char* what) {
   }
 }
 
-LosLaw axisLaw(GuidanceLaw law) {
-  switch (law) {
-    case GuidanceLaw::kIlos: return LosLaw::kIntegral;
-    case GuidanceLaw::kAlos: return LosLaw::kAdaptive;
-    case GuidanceLaw::kLos: break;
-  }
-  return LosLaw::kPlain;
-}
-
-LosParams<double> losParams(const Scenario& s) {
-  LosParams<double> p = s.guidance.los;
-  p.horizontal.law = axisLaw(s.guidance.law);
-  p.vertical.law = axisLaw(s.guidance.law);
-  p.vertical.integral_gain = p.horizontal.integral_gain;
-  p.vertical.crab_bound_rad = p.horizontal.crab_bound_rad;
-  p.default_speed_mps = s.speed_mps;
-  return p;
-}
-
 /// Plan around the obstacles; the outcome's mission status on failure.
 MissionStatus planPathFor(const Scenario& s, Path& path) {
-  if (s.planner.obstacles.size() > kMaxObstacles) {
-    throw std::invalid_argument("planner.obstacles: at most " + std::to_string(kMaxObstacles));
+  if (s.planner.obstacles.size() > kSimMaxObstacles) {
+    throw std::invalid_argument("planner.obstacles: at most " + std::to_string(kSimMaxObstacles));
   }
-  PotentialField<double, kMaxObstacles> field;
-  PotentialFieldParams<double> fp;
-  fp.attractive_gain = s.planner.attractive_gain;
-  fp.switch_distance_m = s.planner.conic_distance_m;
-  fp.repulsive_gain = s.planner.repulsive_gain;
-  fp.influence_distance_m = s.planner.influence_m;
-  require(field.setParams(fp), "planner field parameters");
+  PotentialField<double, kSimMaxObstacles> field;
+  require(field.setParams(potentialFieldParams(s)), "planner field parameters");
   require(field.setGoal(s.planner.goal_ned_m), "planner.goal_ned_m");
   for (const auto& ob : s.planner.obstacles) {
     require(field.addObstacle(ob.center_ned_m, ob.radius_m), "planner.obstacles");
   }
-  FieldPlannerParams<double> pp;
-  pp.step_m = s.planner.step_m;
-  pp.max_steps = static_cast<std::size_t>(s.planner.max_steps);
-  pp.goal_tolerance_m = s.planner.goal_tolerance_m;
-  pp.min_force = s.planner.min_force;
-  pp.max_spacing_m = s.planner.waypoint_spacing_m;
-  pp.min_segment_m = std::min(pp.min_segment_m, pp.max_spacing_m);
   const Vec3<double> start = s.planner.has_start ? s.planner.start_ned_m : s.initial.pos_ned_m;
-  const FieldPlanResult<double> r = planPath(field, start, pp, path);
+  const FieldPlanResult<double> r = planPath(field, start, plannerParams(s), path);
   if (r.status == Status::kLocalMinimum) {
     return MissionStatus::kLocalMinimum;
   }
@@ -108,149 +70,105 @@ Path waypointPath(const Scenario& s) {
   return path;
 }
 
-/// The commands of one tick from whichever reference the scenario uses.
-struct Reference {
-  double heading_rad{0.0};
-  double pitch_rad{0.0};
-  double speed_mps{0.0};
-  int segment{0};
-  Vec3<double> track_error_m{Vec3<double>::Zero()};
-  double v_e_m2{0.0};
-  bool finished{false};
-  bool diverged{false};
-  const char* status{"ok"};
+/// What one guidance-and-control tick produced, whichever reference the scenario uses.
+struct Tick {
+  auvlos::ActuatorCommand<double> command{};   ///< saturated commands of the core autopilot
+  AttitudeReference<double> reference{};       ///< what the autopilot tracked
+  int segment{0};                              ///< active leg (0 for a field)
+  Vec3<double> track_error_m{Vec3<double>::Zero()};  ///< x_e (field: distance flown), y_e, z_e [m]
+  double v_e_m2{0.0};                          ///< (y_e^2 + z_e^2) / 2 [m^2]
+  bool finished{false};                        ///< last waypoint reached / path length flown
+  bool diverged{false};                        ///< a guidance divergence monitor fired
+  const char* status{"ok"};                    ///< guidance status name
 };
 
-/// LOS on a waypoint path, or a line/orbit field; one `update` per tick.
-class ReferenceSource {
+/// The core tick: PathFollower (LOS + Autopilot) on a waypoint path, or a line/orbit field
+/// feeding the same Autopilot.
+class TickSource {
  public:
-  ReferenceSource(const Scenario& s, const Path& path) : scenario_(s) {
+  TickSource(const Scenario& s, const Path& path) : scenario_(s) {
     if (s.path_source == PathSource::kPathField) {
       const auto& f = s.path_field;
-      VerticalLosParams<double> vertical;
-      vertical.lookahead_m = s.guidance.los.lookahead_v_m;
-      vertical.max_pitch_rad = s.guidance.los.max_pitch_rad;
       const Vec3<double> origin(f.origin_ned_m.x(), f.origin_ned_m.y(), f.depth_m);
       if (f.shape == FieldShape::kLine) {
-        LineFieldParams<double> lp;
-        lp.approach_angle_rad = f.chi_inf_rad;
-        lp.gain_per_m = f.k;
-        lp.vertical = vertical;
-        require(line_.setParams(lp), "path_field parameters");
+        require(line_.setParams(lineFieldParams(s)), "path_field parameters");
         require(line_.setLine(origin, f.course_rad), "path_field line");
       } else {
-        OrbitFieldParams<double> op;
-        op.gain = f.k;
-        op.vertical = vertical;
-        require(orbit_.setParams(op), "path_field parameters");
+        require(orbit_.setParams(orbitFieldParams(s)), "path_field parameters");
         require(orbit_.setOrbit(origin, f.radius_m,
                                 f.clockwise ? OrbitDirection::kClockwise : OrbitDirection::kCounterClockwise),
                 "path_field orbit");
       }
+      require(autopilot_.setParams(autopilotParams(s)), "control parameters");
       return;
     }
-    los_ = std::make_unique<LosGuidance<double, kSimMaxWaypoints>>();
-    require(los_->setParams(losParams(s)), "guidance parameters");
-    require(los_->setPath(path), "guidance path");
+    follower_ = std::make_unique<Follower>();  // large: on the heap
+    PathFollowerParams<double> p;
+    p.guidance = losParams(s);
+    p.control = autopilotParams(s);
+    require(follower_->setParams(p), "guidance or control parameters");
+    require(follower_->setPath(path), "guidance path");
   }
 
-  Reference update(const Vec3<double>& pos_ned, double flown_m, double dt_s) {
-    Reference ref;
-    if (los_) {
-      const LosOutput<double> o = los_->update(pos_ned, dt_s);
-      ref.heading_rad = o.heading_rad;
-      ref.pitch_rad = o.pitch_rad;
-      ref.speed_mps = o.speed_mps;
-      ref.segment = static_cast<int>(o.segment);
-      ref.track_error_m = Vec3<double>(o.along_track_m, o.cross_track_m, o.vertical_track_m);
-      ref.v_e_m2 = o.lyapunov;
-      ref.finished = o.finished;
-      ref.diverged = o.track_error_exceeded || o.progress_stalled;
-      ref.status = auvlos::toString(o.status);
-      return ref;
+  Tick update(const NavState<double>& nav, double flown_m, double dt_s) {
+    Tick t;
+    if (follower_) {
+      const PathFollowerOutput<double> o = follower_->update(nav, dt_s);
+      const LosOutput<double>& g = o.guidance;
+      t.command = o.command;
+      t.reference = o.reference;
+      t.segment = static_cast<int>(g.segment);
+      t.track_error_m = Vec3<double>(g.along_track_m, g.cross_track_m, g.vertical_track_m);
+      t.v_e_m2 = g.lyapunov;
+      t.finished = g.finished;
+      t.diverged = g.track_error_exceeded || g.progress_stalled;
+      t.status = auvlos::toString(o.status);
+      return t;
     }
-    const PathFieldOutput<double> o =
-        scenario_.path_field.shape == FieldShape::kLine ? line_.compute(pos_ned) : orbit_.compute(pos_ned);
-    ref.heading_rad = o.course_rad;
-    ref.pitch_rad = o.pitch_rad;
-    ref.speed_mps = scenario_.speed_mps;
-    ref.track_error_m = Vec3<double>(flown_m, o.cross_track_m, o.depth_error_m);
-    ref.v_e_m2 = 0.5 * (o.cross_track_m * o.cross_track_m + o.depth_error_m * o.depth_error_m);
-    ref.finished = flown_m >= scenario_.path_field.length_m;
-    ref.status = ref.finished ? "finished" : auvlos::toString(o.status);
-    return ref;
+    const auto& f = scenario_.path_field;
+    const PathFieldOutput<double> o = f.shape == FieldShape::kLine ? line_.compute(nav.pos_ned)
+                                                                   : orbit_.compute(nav.pos_ned);
+    t.reference.heading_rad = o.course_rad;
+    t.reference.pitch_rad = o.pitch_rad;
+    t.reference.depth_m = f.depth_m;
+    t.reference.speed_mps = scenario_.speed_mps;
+    t.command = autopilot_.update(t.reference, nav, dt_s);
+    t.track_error_m = Vec3<double>(flown_m, o.cross_track_m, o.depth_error_m);
+    t.v_e_m2 = 0.5 * (o.cross_track_m * o.cross_track_m + o.depth_error_m * o.depth_error_m);
+    t.finished = flown_m >= f.length_m;
+    const Status st = o.status != Status::kOk ? o.status : t.command.status;
+    t.status = t.finished ? "finished" : auvlos::toString(st);
+    return t;
   }
 
  private:
   const Scenario& scenario_;
-  std::unique_ptr<LosGuidance<double, kSimMaxWaypoints>> los_;  // large: on the heap
+  std::unique_ptr<Follower> follower_;
   LineField<double> line_{};
   OrbitField<double> orbit_{};
+  Autopilot<double> autopilot_{};
 };
 
-/// The four sliding-mode gains shared by the heading and pitch controllers' parameters.
-template <class Params>
-void setSmcGains(Params& p, const SmcGains& g) {
-  p.lambda_radps = g.lambda_radps;
-  p.damping_gain = g.damping_gain;
-  p.switching_gain_radps = g.switching_gain_radps;
-  p.boundary_layer_radps = g.boundary_layer_radps;
+/// The navigation state the tick sees, from the plant state.
+NavState<double> navOf(const PlantState& x) {
+  NavState<double> nav;
+  nav.pos_ned = x.eta.head<3>();
+  nav.roll_rad = x.eta[3];
+  nav.pitch_rad = x.eta[4];
+  nav.heading_rad = x.eta[5];
+  nav.surge_mps = x.nu[0];
+  nav.pitch_rate_radps = x.nu[4];
+  nav.yaw_rate_radps = x.nu[5];
+  return nav;
 }
 
-/// Heading by SMC or LQR, pitch by SMC, speed by feed-forward + PI.
-class Autopilot {
- public:
-  Autopilot(const Scenario& s, const Remus100Params& vehicle) : law_(s.control.heading.law) {
-    const auto& h = s.control.heading;
-    HeadingSmc<double>::Params hp;
-    hp.nomoto_gain_1ps = h.nomoto_gain_1ps;
-    hp.nomoto_time_constant_s = h.nomoto_time_constant_s;
-    setSmcGains(hp, h.smc);
-    hp.rudder_limit_rad = vehicle.rudder_limit_rad;
-    require(heading_smc_.setParams(hp), "control.heading");
-    LqrHeading<double>::Params lp;
-    lp.nomoto_gain_1ps = h.nomoto_gain_1ps;
-    lp.nomoto_time_constant_s = h.nomoto_time_constant_s;
-    lp.sample_time_s = s.sim.dt_s;
-    lp.rudder_limit_rad = vehicle.rudder_limit_rad;
-    if (law_ == HeadingLaw::kLqr) {
-      require(heading_lqr_.setParams(lp), "control.heading (lqr)");
-    }
-    const auto& pc = s.control.pitch;
-    PitchSmc<double>::Params pp;
-    pp.pitch_gain_1ps = pc.pitch_gain_1ps;
-    pp.pitch_time_constant_s = pc.pitch_time_constant_s;
-    setSmcGains(pp, pc.smc);
-    pp.stern_plane_limit_rad = vehicle.stern_plane_limit_rad;
-    require(pitch_.setParams(pp), "control.pitch");
-    const auto& sc = s.control.speed;
-    SpeedController<double>::Params sp;
-    sp.feedforward_slope_rpm_per_mps = sc.feedforward_slope_rpm_per_mps;
-    sp.feedforward_offset_rpm = sc.feedforward_offset_rpm;
-    sp.kp_rpm_per_mps = sc.kp_rpm_per_mps;
-    sp.ki_rpm_per_m = sc.ki_rpm_per_m;
-    sp.rpm_limit = vehicle.rpm_limit;
-    require(speed_.setParams(sp), "control.speed");
-  }
-
-  ActuatorCommand update(const Reference& ref, const PlantState& x, double dt_s) {
-    ActuatorCommand c;
-    const double psi = x.eta[5];
-    const double r = x.nu[5];
-    c.rudder_rad = law_ == HeadingLaw::kLqr ? heading_lqr_.update(ref.heading_rad, psi, r, dt_s).rudder_rad
-                                            : heading_smc_.update(ref.heading_rad, psi, r, dt_s).rudder_rad;
-    c.stern_plane_rad = pitch_.update(ref.pitch_rad, x.eta[4], x.nu[4], dt_s).stern_plane_rad;
-    c.rpm = speed_.update(ref.speed_mps, x.nu[0], dt_s).rpm;
-    return c;
-  }
-
- private:
-  HeadingLaw law_;
-  HeadingSmc<double> heading_smc_{};
-  LqrHeading<double> heading_lqr_{};
-  PitchSmc<double> pitch_{};
-  SpeedController<double> speed_{};
-};
+ActuatorCommand plantCommand(const auvlos::ActuatorCommand<double>& c) {
+  ActuatorCommand p;
+  p.rudder_rad = c.rudder_rad;
+  p.stern_plane_rad = c.stern_plane_rad;
+  p.rpm = c.rpm;
+  return p;
+}
 
 PlantState initialState(const Scenario& s) {
   PlantState x;
@@ -261,16 +179,17 @@ PlantState initialState(const Scenario& s) {
   return x;
 }
 
-TickSample sampleOf(double t_s, const PlantState& x, const ActuatorCommand& c, const Reference& ref) {
+TickSample sampleOf(double t_s, const PlantState& x, const Tick& ref) {
+  const auvlos::ActuatorCommand<double>& c = ref.command;
   TickSample smp;
   smp.t_s = t_s;
   smp.eta = x.eta;
   smp.nu = x.nu;
   smp.actuators = Vec3<double>(x.rudder_rad, x.stern_plane_rad, x.rpm);
   smp.commands = Vec3<double>(c.rudder_rad, c.stern_plane_rad, c.rpm);
-  smp.psi_d_rad = ref.heading_rad;
-  smp.theta_d_rad = ref.pitch_rad;
-  smp.u_d_mps = ref.speed_mps;
+  smp.psi_d_rad = ref.reference.heading_rad;
+  smp.theta_d_rad = c.pitch_cmd_rad;  // from guidance, or from depth hold
+  smp.u_d_mps = ref.reference.speed_mps;
   smp.segment = ref.segment;
   smp.track_error_m = ref.track_error_m;
   smp.v_e_m2 = ref.v_e_m2;
@@ -319,8 +238,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   CurrentModelParams cp = s.current;
   cp.seed = s.sim.seed;
   CurrentModel current(cp);
-  ReferenceSource reference(s, path);
-  Autopilot autopilot(s, model.params);
+  TickSource tick(s, path);
 
   const double dt = s.sim.dt_s;
   const auto steps_per_log = static_cast<long>(std::max(1.0, std::round(1.0 / (s.sim.log_rate_hz * dt))));
@@ -336,8 +254,8 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const double t = static_cast<double>(k) * dt;
     const PlantState& x = plant.state();
     const Vec3<double> pos = x.eta.head<3>();
-    const Reference ref = reference.update(pos, flown_m, dt);
-    const ActuatorCommand cmd = autopilot.update(ref, x, dt);
+    const Tick ref = tick.update(navOf(x), flown_m, dt);
+    const ActuatorCommand cmd = plantCommand(ref.command);
     switches += ref.segment != last_segment ? 1 : 0;
     last_segment = ref.segment;
     const double y_e = ref.track_error_m[1];
@@ -363,7 +281,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       last = false;
     }
     if (last || k % steps_per_log == 0) {
-      observer.onSample(sampleOf(t, x, cmd, ref));
+      observer.onSample(sampleOf(t, x, ref));
     }
     if (last) {
       sum.sim_time_s = t;

@@ -63,6 +63,8 @@ TEST_CASE("every malformed scenario exits with code 2 and leaves the earlier out
       {"acceptance_radius.yaml", ":8: key 'guidance.acceptance_radius_m': must be shorter than every segment"},
       {"syntax_error.yaml", ":3: YAML syntax error"},
       {"no_path.yaml", ":1: key 'waypoints': missing required value"},
+      {"lqr_not_converged.yaml", ":6: key 'control.heading.lqr': rejected by the LQR heading controller"},
+      {"too_many_waypoints.yaml", ":2: key 'waypoints': at most 256 waypoints"},
   }));
   CAPTURE(file);
   const std::string out = freshDir("bad");

@@ -9,6 +9,7 @@
 #include <string>
 #include <tuple>
 
+#include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 
 using auvlos::sim::loadScenario;
@@ -194,6 +195,11 @@ TEST_CASE("every file of the malformed corpus gives its one message with file li
       {"not_a_section.yaml", "not_a_section.yaml:3: key 'guidance': must be a map of keys (got 3)"},
       {"bad_integer.yaml", "bad_integer.yaml:4: key 'sim.seed': must be an integer (got 1.5)"},
       {"bad_vehicle.yaml", "bad_vehicle.yaml:3: key 'vehicle.model': must be one of remus100 (got remus600)"},
+      // Refused by the core's own validation (checkCoreParams), or beyond the sim's capacities.
+      {"lqr_not_converged.yaml",
+       "lqr_not_converged.yaml:6: key 'control.heading.lqr': rejected by the LQR heading controller"},
+      {"too_many_waypoints.yaml", "too_many_waypoints.yaml:2: key 'waypoints': at most 256 waypoints (got 257)"},
+      {"too_many_obstacles.yaml", "too_many_obstacles.yaml:4: key 'planner.obstacles': at most 16 obstacles (got 17)"},
   }));
   CAPTURE(file);
   const std::string path = sourceDir() + "/tests/scenarios_bad/" + file;
@@ -271,4 +277,64 @@ TEST_CASE("the format document lists every key of the schema", "[scenario]") {
     CAPTURE(k.key);
     CHECK_THAT(doc.str(), Contains("| `" + k.key + "` |"));
   }
+}
+
+TEST_CASE("the control guidance and planner keys reach the core parameter structs", "[scenario]") {
+  const Scenario s = loadScenarioFromString(R"(waypoints: [[0, 0, 5], [200, 0, 5]]
+vehicle: {rudder_limit_deg: 20}
+guidance: {law: alos, vertical_law: los}
+control:
+  vertical: depth
+  depth: {look_ahead_m: 12, max_pitch_deg: 15, integral_gain_1ps: 0.02}
+  heading:
+    law: lqr
+    lqr: {q_heading: 2, q_rate: 0.5, q_integral: 0, r_rudder: 3}
+    reference: {natural_frequency_radps: 0.6, rate_limit_deg_s: 9, accel_limit_deg_s2: 4}
+  pitch:
+    reference: {rate_limit_deg_s: 6}
+sim: {dt_s: 0.05, log_rate_hz: 5}
+)",
+                                            "core.yaml");
+  const auto a = auvlos::sim::autopilotParams(s);
+  CHECK(a.vertical == auvlos::VerticalControl::kDepth);
+  CHECK(a.heading_law == auvlos::HeadingLaw::kLqr);
+  CHECK_THAT(a.depth.look_ahead_m, WithinAbs(12.0, 0.0));
+  CHECK_THAT(a.depth.max_pitch_rad, WithinRel(15 * kDeg, 1e-12));
+  CHECK_THAT(a.depth.integral_gain_1ps, WithinAbs(0.02, 1e-15));
+  CHECK_THAT(a.heading_lqr.q_heading_per_rad2, WithinAbs(2.0, 0.0));
+  CHECK_THAT(a.heading_lqr.q_rate_per_radps2, WithinAbs(0.5, 0.0));
+  CHECK(a.heading_lqr.q_integral_per_rad2s2 == 0.0);
+  CHECK_THAT(a.heading_lqr.r_rudder_per_rad2, WithinAbs(3.0, 0.0));
+  CHECK_THAT(a.heading_lqr.sample_time_s, WithinAbs(0.05, 1e-15));  // the control step
+  CHECK_THAT(a.heading_lqr.rudder_limit_rad, WithinRel(20 * kDeg, 1e-12));  // from the vehicle
+  CHECK_THAT(a.heading_smc.rudder_limit_rad, WithinRel(20 * kDeg, 1e-12));
+  CHECK_THAT(a.heading_lqr.reference.natural_frequency_radps, WithinAbs(0.6, 1e-15));
+  CHECK_THAT(a.heading_lqr.reference.rate_limit_radps, WithinRel(9 * kDeg, 1e-12));
+  CHECK_THAT(a.heading_lqr.reference.accel_limit_radps2, WithinRel(4 * kDeg, 1e-12));
+  CHECK_THAT(a.pitch.reference.rate_limit_radps, WithinRel(6 * kDeg, 1e-12));
+  const auto g = auvlos::sim::losParams(s);
+  CHECK(g.horizontal.law == auvlos::LosLaw::kAdaptive);
+  CHECK(g.vertical.law == auvlos::LosLaw::kPlain);
+  // Without vertical_law both axes take guidance.law.
+  const Scenario both = loadScenarioFromString("waypoints: [[0, 0, 5], [200, 0, 5]]\nguidance: {law: ilos}\n", "b.yaml");
+  CHECK(auvlos::sim::losParams(both).vertical.law == auvlos::LosLaw::kIntegral);
+  const Scenario p = loadScenarioFromString(
+      "planner:\n  goal_ned_m: [300, 0, 5]\n  stall_window_steps: 60\n  stall_fraction: 0.1\n"
+      "  max_heading_change_deg: 20\n  min_segment_m: 8\n",
+      "p.yaml");
+  const auto pp = auvlos::sim::plannerParams(p);
+  CHECK(pp.stall_window_steps == 60u);
+  CHECK_THAT(pp.stall_fraction, WithinAbs(0.1, 1e-15));
+  CHECK_THAT(pp.max_heading_change_rad, WithinRel(20 * kDeg, 1e-12));
+  CHECK_THAT(pp.min_segment_m, WithinAbs(8.0, 0.0));
+}
+
+TEST_CASE("a core refusal caused by an override names the option", "[scenario]") {
+  const std::string text = "waypoints: [[0, 0, 5], [200, 0, 5]]\ncontrol: {heading: {law: lqr}}\nsim: {dt_s: 0.001, log_rate_hz: 1}\n";
+  CHECK(errorOf(text).empty());
+  const std::string e = errorOf(text, {"control.heading.lqr.r_rudder=1e9", "control.heading.lqr.q_heading=1e-9",
+                                       "control.heading.lqr.q_rate=0", "control.heading.lqr.q_integral=0"});
+  CHECK_THAT(e, Contains("inline.yaml: --set control.heading.lqr."));
+  CHECK_THAT(e, Contains("key 'control.heading.lqr': rejected by the LQR heading controller"));
+  CHECK_THAT(e, Contains("(not_converged)"));
 }

@@ -2,10 +2,11 @@
 /// The closed loop of one scenario, without the command line: the library form of `auvsim`
 /// that tests, a Monte-Carlo app and benchmarks reuse.
 ///
-/// Each control tick dt: navigation state from the plant -> LOS guidance on the waypoints
-/// (planned once at the start for a `planner` scenario) or the line/orbit vector field ->
-/// heading (SMC or LQR), pitch (SMC) and speed controllers -> actuator commands held over the
-/// step -> plant step (RK4 or dopri5) with the current of that step.
+/// Each control tick dt: navigation state from the plant -> the core's tick: `PathFollower`
+/// (LOS guidance + `Autopilot`) on the waypoints (planned once at the start for a `planner`
+/// scenario), or the line/orbit vector field feeding the same `Autopilot` -> actuator commands
+/// held over the step -> plant step (RK4 or dopri5) with the current of that step. The core
+/// parameters come from `core_params.hpp`, the same mapping the loader validates with.
 #pragma once
 
 #include <csignal>
@@ -14,6 +15,7 @@
 
 #include "auvlos/sim/log/sample.hpp"
 #include "auvlos/sim/log/summary.hpp"
+#include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/scenario/scenario.hpp"
 
 namespace auvlos::sim {
@@ -32,9 +34,6 @@ enum class MissionStatus : std::uint8_t {
 const char* toString(MissionStatus s) noexcept;
 /// 0 for kCompleted, 1 for every failure.
 int exitCode(MissionStatus s) noexcept;
-
-/// Waypoint capacity of the guidance in the simulator.
-inline constexpr std::size_t kSimMaxWaypoints = 256;
 
 /// What a run follows, known once it starts.
 struct RunStart {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "auvlos/autopilot/autopilot.hpp"
 #include "auvlos/guidance/los_guidance.hpp"
 #include "auvlos/sim/plant/current.hpp"
 #include "auvlos/sim/plant/plant.hpp"
@@ -28,7 +29,8 @@ enum class PathSource : std::uint8_t {
 };
 
 enum class GuidanceLaw : std::uint8_t { kLos, kIlos, kAlos };
-enum class HeadingLaw : std::uint8_t { kSmc, kLqr };
+using auvlos::HeadingLaw;       // smc | lqr (the core autopilot's enum)
+using auvlos::VerticalControl;  // pitch | depth
 enum class FieldShape : std::uint8_t { kLine, kOrbit };
 
 /// One waypoint of `waypoints:`.
@@ -69,6 +71,10 @@ struct PlannerConfig {
   double goal_tolerance_m{2.0};                   ///< the plan ends this close to the goal [m]
   double min_force{1e-3};                         ///< |F| below this away from the goal is a local minimum
   int max_steps{5000};                            ///< streamline step budget
+  int stall_window_steps{40};                     ///< W: steps per stall check
+  double stall_fraction{0.25};                    ///< stalled when net displacement < this * W * ds [-]
+  double max_heading_change_rad{0.17453292519943295};  ///< turn of the streamline that starts a waypoint [rad]
+  double min_segment_m{5.0};                      ///< shortest planned segment (capped at the spacing) [m]
 };
 
 struct PathFieldConfig {
@@ -83,9 +89,11 @@ struct PathFieldConfig {
   double length_m{400.0};                         ///< mission ends after this along-path distance [m]
 };
 
-/// Guidance: the core LOS parameters (defaults are the core's) plus the law of both axes.
+/// Guidance: the core LOS parameters (defaults are the core's) plus the law of each axis.
 struct GuidanceConfig {
-  GuidanceLaw law{GuidanceLaw::kLos};  ///< law of both axes (horizontal and vertical)
+  GuidanceLaw law{GuidanceLaw::kLos};  ///< law of the horizontal axis, and of the vertical one by default
+  bool has_vertical_law{false};        ///< `guidance.vertical_law` given
+  GuidanceLaw vertical_law{GuidanceLaw::kLos};  ///< law of the vertical axis when has_vertical_law
   LosParams<double> los{};             ///< look-ahead, modes, gains, switching, monitor limits
   double capture_m{2.0};               ///< |y_e| and |z_e| below this count as captured [m]
 };
@@ -98,22 +106,47 @@ struct SmcGains {
   double boundary_layer_radps{0.1};  ///< boundary-layer thickness phi [rad/s]
 };
 
+/// Second-order reference model of a commanded angle (the core AngleReferenceModel).
+struct ReferenceConfig {
+  double natural_frequency_radps{0.4};  ///< omega [rad/s]
+  double damping_ratio{1.0};            ///< zeta [-]
+  double rate_limit_radps{0.0524};      ///< rate limit [rad/s] (3 deg/s)
+  double accel_limit_radps2{0.05};      ///< acceleration limit [rad/s^2]
+};
+
+/// The file's view of a core reference model's parameters (the defaults stay the core's).
+inline ReferenceConfig referenceConfigOf(const AngleReferenceModel<double>::Params& p) {
+  return {p.natural_frequency_radps, p.damping_ratio, p.rate_limit_radps, p.accel_limit_radps2};
+}
+
+/// LQR weights of the heading loop (core LqrHeading).
+struct LqrWeights {
+  double q_heading_per_rad2{1.0};        ///< weight on the heading error squared [1/rad^2]
+  double q_rate_per_radps2{1.0};         ///< weight on the yaw-rate error squared [1/(rad/s)^2]
+  double q_integral_per_rad2s2{0.01};    ///< weight on the integral squared; 0: no integral [1/(rad s)^2]
+  double r_rudder_per_rad2{1.0};         ///< weight on the rudder squared [1/rad^2]
+};
+
 struct HeadingControlConfig {
   HeadingLaw law{HeadingLaw::kSmc};
   double nomoto_gain_1ps{0.25};       ///< Nomoto gain K [1/s]
   double nomoto_time_constant_s{1.0}; ///< Nomoto time constant T [s]
   SmcGains smc{0.1, 0.5, 0.05, 0.1};
+  LqrWeights lqr{};
+  ReferenceConfig reference{referenceConfigOf(HeadingSmc<double>::Params{}.reference)};  ///< psi_d reference model
 };
 
 struct PitchControlConfig {
   double pitch_gain_1ps{0.6};          ///< nose-down rate per stern-plane angle K_theta [1/s]
   double pitch_time_constant_s{0.69};  ///< T_theta [s]
   SmcGains smc{0.4, 0.5, 0.05, 0.1};
+  ReferenceConfig reference{referenceConfigOf(PitchSmc<double>::Params{}.reference)};  ///< theta_d reference model
 };
 
 struct DepthControlConfig {
   double look_ahead_m{10.0};                    ///< depth error giving 45 deg before the limit [m]
   double max_pitch_rad{0.3490658503988659};     ///< outer-loop pitch limit [rad]
+  double integral_gain_1ps{0.01};               ///< integral gain of the depth loop [1/s]
 };
 
 struct SpeedControlConfig {
@@ -124,6 +157,7 @@ struct SpeedControlConfig {
 };
 
 struct ControlConfig {
+  VerticalControl vertical{VerticalControl::kPitch};  ///< pitch from guidance, or depth hold
   HeadingControlConfig heading{};
   PitchControlConfig pitch{};
   DepthControlConfig depth{};
@@ -169,5 +203,6 @@ const char* toString(GuidanceLaw v) noexcept;
 const char* toString(HeadingLaw v) noexcept;
 const char* toString(Integrator v) noexcept;
 const char* toString(FieldShape v) noexcept;
+const char* toString(VerticalControl v) noexcept;
 
 }  // namespace auvlos::sim
