@@ -110,7 +110,8 @@ class TickSource {
     require(follower_->setPath(path), "guidance path");
   }
 
-  Tick update(const NavState<double>& nav, double flown_m, double dt_s) {
+  /// @param sway_mps body-y velocity over ground, for the fields' course-to-heading conversion [m/s]
+  Tick update(const NavState<double>& nav, double sway_mps, double flown_m, double dt_s) {
     Tick t;
     if (follower_) {
       const PathFollowerOutput<double> o = follower_->update(nav, dt_s);
@@ -128,7 +129,7 @@ class TickSource {
     const auto& f = scenario_.path_field;
     const PathFieldOutput<double> o = f.shape == FieldShape::kLine ? line_.compute(nav.pos_ned)
                                                                    : orbit_.compute(nav.pos_ned);
-    t.reference.heading_rad = o.course_rad;
+    t.reference.heading_rad = headingForCourse(o.course_rad, nav.surge_mps, sway_mps);
     t.reference.pitch_rad = o.pitch_rad;
     t.reference.depth_m = f.depth_m;
     t.reference.speed_mps = scenario_.speed_mps;
@@ -254,7 +255,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const double t = static_cast<double>(k) * dt;
     const PlantState& x = plant.state();
     const Vec3<double> pos = x.eta.head<3>();
-    const Tick ref = tick.update(navOf(x), flown_m, dt);
+    const Tick ref = tick.update(navOf(x), x.nu[1], flown_m, dt);
     const ActuatorCommand cmd = plantCommand(ref.command);
     switches += ref.segment != last_segment ? 1 : 0;
     last_segment = ref.segment;

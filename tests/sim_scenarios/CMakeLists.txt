@@ -27,4 +27,5 @@ auvlos_scenario_test(cross_current_alos 0 "reached=true" "final_position_error_m
 auvlos_scenario_test(lawnmower 0 "reached=true" "waypoints_reached=7" "waypoints_total=7")
 auvlos_scenario_test(obstacles_planner 0 "reached=true" "final_position_error_m<3")
 auvlos_scenario_test(local_minimum 1 "status=local_minimum" "reached=false")
-auvlos_scenario_test(orbit_field 0 "reached=true" "captured=true" "cross_track_max_m<8")
+# Orbit: settles about 2 U / (w k) = 0.65 m outside the circle (see the scenario header).
+auvlos_scenario_test(orbit_field 0 "reached=true" "captured=true" "cross_track_max_m<1.2" "final_position_error_m<1")

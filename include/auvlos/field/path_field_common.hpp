@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "auvlos/math/angles.hpp"
 #include "auvlos/math/finite.hpp"
 #include "auvlos/math/saturation.hpp"
 #include "auvlos/status.hpp"
@@ -45,6 +46,25 @@ T depthLosPitch(T depth_error_m, T lookahead_m, T max_pitch_rad) noexcept {
   static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
   using std::atan2;
   return saturate(atan2(depth_error_m, lookahead_m), max_pitch_rad);
+}
+
+/// Heading that makes good a desired course. The fields command the course chi_d (direction of
+/// the velocity over ground); the autopilot steers the heading psi. With the crab angle
+/// beta_c = atan2(v, u) of the body-frame velocity over ground (sideslip in a turn, plus the
+/// drift of a current), chi = psi + beta_c, so psi_d = ssa(chi_d - beta_c)
+/// (T. I. Fossen, "Handbook of Marine Craft Hydrodynamics and Motion Control", 2nd ed.,
+/// Wiley 2021, §2.5: course, heading and crab angle).
+/// @param course_rad chi_d [rad]
+/// @param surge_mps u, body-x velocity over ground [m/s]
+/// @param sway_mps v, body-y velocity over ground, > 0 to starboard [m/s]
+/// @param min_speed_mps below this horizontal speed beta_c is taken as 0 (undefined at rest) [m/s]
+/// @return psi_d in [-pi, pi) [rad]; chi_d wrapped when an input is not finite
+template <class T>
+T headingForCourse(T course_rad, T surge_mps, T sway_mps, T min_speed_mps = T(0.1)) noexcept {
+  static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
+  using std::atan2;
+  const bool usable = allFinite(surge_mps, sway_mps) && surge_mps * surge_mps + sway_mps * sway_mps >= min_speed_mps * min_speed_mps;
+  return ssa(course_rad - (usable ? atan2(sway_mps, surge_mps) : T(0)));
 }
 
 /// @return kOk, kNonFiniteInput or kInvalidParameter for vertical LOS parameters.
