@@ -1,0 +1,171 @@
+#!/usr/bin/env bash
+# Every check auvlos has, in order; the README's test command and the body of CI.
+#
+# Usage: bash cmake/check.sh [STAGE...]      default: all stages, in this order
+#   release   release build, warnings as errors, every test
+#   asan      debug build with AddressSanitizer + UndefinedBehaviorSanitizer, every test
+#   firmware  Cortex-M cross builds and their checks
+#   static    clang-tidy and cppcheck over auvlos's own code
+#   fuzz      short runs of the fuzz targets
+#
+# Installs the missing Debian packages first (cmake/deps.sh all), stops at the first stage
+# that fails, and ends with one line `check: N passed, 0 failed` that adds up the ctest
+# counts of all stages. Build trees go to $AUVLOS_BUILD_ROOT/<preset> (default build/).
+# Set AUVLOS_SKIP_DEPS=1 to skip the package step, AUVLOS_JOBS to change -j2.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+BUILD_ROOT=${AUVLOS_BUILD_ROOT:-build}
+JOBS=${AUVLOS_JOBS:-2}
+ALL_STAGES=(release asan firmware static fuzz)
+
+TOTAL_PASSED=0
+TOTAL_FAILED=0
+CURRENT_STAGE=""
+
+say() { printf 'check: %s\n' "$*"; }
+fail() {
+  say "FAILED in stage '${CURRENT_STAGE}': $*" >&2
+  printf 'check: %d passed, %d failed\n' "$TOTAL_PASSED" "$((TOTAL_FAILED > 0 ? TOTAL_FAILED : 1))"
+  exit 1
+}
+
+# configure PRESET [cmake args...]: configure the preset into $BUILD_ROOT/PRESET.
+configure() {
+  local preset=$1
+  shift
+  cmake --preset "$preset" -B "$BUILD_ROOT/$preset" "$@" >"$BUILD_ROOT/$preset.configure.log" 2>&1 ||
+    { cat "$BUILD_ROOT/$preset.configure.log"; fail "cmake configure of preset $preset"; }
+  say "configured $preset into $BUILD_ROOT/$preset"
+}
+
+build() {
+  cmake --build "$BUILD_ROOT/$1" -j"$JOBS" || fail "build of $BUILD_ROOT/$1"
+}
+
+# run_ctest DIR: run every test, show ctest's closing lines, add its counts to the totals.
+run_ctest() {
+  local dir=$1 log
+  log="$BUILD_ROOT/$(basename "$dir").ctest.log"
+  local rc=0
+  ctest --test-dir "$dir" -j"$JOBS" --output-on-failure --no-tests=error >"$log" 2>&1 || rc=$?
+  # Failures and their output in full; the passing tests only as a count.
+  grep -v -E '^ *(Start +[0-9]+: |[0-9]+/[0-9]+ Test +#[0-9]+: .* +Passed +)' "$log" || true
+  local line passed failed total
+  line=$(grep -E '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1 || true)
+  if [ -z "$line" ]; then
+    fail "ctest in $dir printed no result line (exit $rc)"
+  fi
+  failed=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")
+  total=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
+  passed=$((total - failed))
+  TOTAL_PASSED=$((TOTAL_PASSED + passed))
+  TOTAL_FAILED=$((TOTAL_FAILED + failed))
+  say "ctest $dir: $passed passed, $failed failed"
+  if [ "$rc" -ne 0 ] || [ "$failed" -ne 0 ]; then
+    fail "$failed of $total tests failed in $dir (ctest exit $rc)"
+  fi
+  if [ "$total" -eq 0 ]; then
+    fail "no tests ran in $dir"
+  fi
+}
+
+# --- stages ----------------------------------------------------------------------------------
+
+stage_release() {
+  configure release -DAUVLOS_WERROR=ON
+  build release
+  run_ctest "$BUILD_ROOT/release"
+}
+
+stage_asan() {
+  configure asan -DAUVLOS_WERROR=ON
+  build asan
+  # halt at the first report; leaks count as failures.
+  ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
+  UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
+    run_ctest "$BUILD_ROOT/asan"
+}
+
+# Each Cortex-M preset: cross build (warnings as errors), then its ctest checks (symbols of
+# the linked images, QEMU runs, host-vs-target table, size and stack ceilings).
+stage_firmware() {
+  if [ ! -d cmake/toolchains ]; then
+    say "no firmware toolchains (cmake/toolchains/): skipped"
+    return 0
+  fi
+  local preset
+  for preset in fw-m4 fw-m7; do
+    configure "$preset"
+    build "$preset"
+    run_ctest "$BUILD_ROOT/$preset"
+  done
+}
+
+# clang-tidy over the release build's own translation units (library, simulator, apps; every
+# public header once, see cmake/tidy_db.py), then cppcheck over the whole tree.
+stage_static() {
+  [ -f "$BUILD_ROOT/release/compile_commands.json" ] || configure release -DAUVLOS_WERROR=ON
+  local tidy_log="$BUILD_ROOT/clang-tidy.log"
+  say "clang-tidy ($(clang-tidy --version | grep -o 'version [0-9.]*'), checks from .clang-tidy)"
+  local tidy_rc=0
+  local runner
+  runner=$(command -v run-clang-tidy-14 || command -v run-clang-tidy) ||
+    fail "run-clang-tidy not found (Debian package clang-tidy)"
+  python3 cmake/tidy_db.py . "$BUILD_ROOT/release" "$BUILD_ROOT/tidy" || fail "cmake/tidy_db.py"
+  "$runner" -quiet -p "$BUILD_ROOT/tidy" -j "$JOBS" \
+    -extra-arg=-Wno-unknown-warning-option >"$tidy_log" 2>&1 || tidy_rc=$?
+  if [ "$tidy_rc" -ne 0 ] || grep -q -E '(warning|error): ' "$tidy_log"; then
+    grep -v -E '^(clang-tidy|[0-9]+ warnings? generated|Suppressed [0-9]+ warnings|Use -header-filter|Running clang-tidy|Enabled checks)' "$tidy_log" || true
+    fail "clang-tidy found problems (full log: $tidy_log)"
+  fi
+  say "clang-tidy: clean"
+
+  say "cppcheck ($(cppcheck --version))"
+  local dirs=()
+  for d in include src apps tests docs/examples; do [ -d "$d" ] && dirs+=("$d"); done
+  cppcheck --quiet --error-exitcode=1 --inline-suppr -j "$JOBS" \
+    --std=c++17 --enable=warning,performance,portability \
+    --suppress=missingIncludeSystem --suppressions-list=cmake/cppcheck-suppressions.txt \
+    -I include -I tests \
+    --cppcheck-build-dir="$(mkdir -p "$BUILD_ROOT/cppcheck" && echo "$BUILD_ROOT/cppcheck")" \
+    "${dirs[@]}" || fail "cppcheck found problems"
+  say "cppcheck: clean"
+}
+
+stage_fuzz() {
+  if [ ! -d tests/fuzz ] && [ ! -d fuzz ]; then
+    say "no fuzz targets yet: skipped"
+    return 0
+  fi
+  # Short, bounded runs of each libFuzzer target on its seed corpus go here.
+  say "fuzz smoke runs not written yet: skipped"
+}
+
+# --- main ------------------------------------------------------------------------------------
+
+stages=("$@")
+[ ${#stages[@]} -eq 0 ] && stages=("${ALL_STAGES[@]}")
+for s in "${stages[@]}"; do
+  if ! declare -F "stage_$s" >/dev/null; then
+    echo "check.sh: unknown stage '$s' (stages: ${ALL_STAGES[*]})" >&2
+    exit 2
+  fi
+done
+
+if [ "${AUVLOS_SKIP_DEPS:-0}" != 1 ]; then
+  CURRENT_STAGE=deps
+  bash cmake/deps.sh all || fail "installing the Debian packages (cmake/deps.sh all)"
+fi
+mkdir -p "$BUILD_ROOT"
+
+START=$SECONDS
+for s in "${stages[@]}"; do
+  CURRENT_STAGE=$s
+  say "=== stage $s ==="
+  t0=$SECONDS
+  "stage_$s"
+  say "=== stage $s done in $((SECONDS - t0)) s ==="
+done
+say "all stages (${stages[*]}) passed in $((SECONDS - START)) s"
+printf 'check: %d passed, %d failed\n' "$TOTAL_PASSED" "$TOTAL_FAILED"
