@@ -1,0 +1,11 @@
+# auvcampaign: Monte-Carlo campaigns of one scenario (docs/campaigns.md).
+if(NOT TARGET auvlos::sim)
+  return()
+endif()
+if(NOT AUVLOS_BUILD_APPS)
+  return()
+endif()
+add_executable(auvcampaign main.cpp)
+target_link_libraries(auvcampaign PRIVATE auvlos::sim)
+target_compile_definitions(auvcampaign PRIVATE AUVCAMPAIGN_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign.py")
+auvlos_set_warnings(auvcampaign)
