@@ -250,6 +250,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   MissionStatus status = MissionStatus::kTimeLimit;
   int switches = 0;
   int last_segment = 0;
+  bool leg_captured = false;
   long k = 0;
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -257,15 +258,23 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const Vec3<double> pos = x.eta.head<3>();
     const Tick ref = tick.update(navOf(x), x.nu[1], flown_m, dt);
     const ActuatorCommand cmd = plantCommand(ref.command);
-    switches += ref.segment != last_segment ? 1 : 0;
+    const bool switched = ref.segment != last_segment;
+    switches += switched ? 1 : 0;
     last_segment = ref.segment;
     const double y_e = ref.track_error_m[1];
     const double z_e = ref.track_error_m[2];
-    if (!sum.captured && std::fabs(y_e) < s.guidance.capture_m && std::fabs(z_e) < s.guidance.capture_m) {
-      sum.captured = true;
-      sum.capture_time_s = t;
+    // Capture is re-armed on every leg: a corner's transient (the new leg's cross-track at the
+    // switch) is the path's geometry, not a tracking error; from the leg's capture on, every
+    // tick counts, overshoots included.
+    leg_captured = leg_captured && !switched;
+    if (!leg_captured && std::fabs(y_e) < s.guidance.capture_m && std::fabs(z_e) < s.guidance.capture_m) {
+      leg_captured = true;
+      if (!sum.captured) {
+        sum.captured = true;
+        sum.capture_time_s = t;
+      }
     }
-    if (sum.captured && !ref.finished) {
+    if (leg_captured && !ref.finished) {
       cross.add(y_e);
       vertical.add(z_e);
     }

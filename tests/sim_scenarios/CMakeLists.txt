@@ -16,16 +16,24 @@ function(auvlos_scenario_test name expect_exit)
                    "-DCHECKS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
 endfunction()
 
-# The seed's mission: all three waypoints, cross-track small after capture, no depth excursion.
-auvlos_scenario_test(three_wp 0 "reached=true" "waypoints_reached=3" "cross_track_rms_m<4" "vertical_track_max_m<1"
-                     "final_position_error_m<2")
-auvlos_scenario_test(depth_3d 0 "reached=true" "waypoints_reached=3" "vertical_track_rms_m<1" "vertical_track_max_m<2")
-# Plain LOS keeps a steady offset in the cross current; ALOS removes it (bounds from one run each,
-# with a wide gap between them: the pair must stay on opposite sides of 2.5 m).
-auvlos_scenario_test(cross_current_los 0 "reached=true" "final_position_error_m>2.5")
-auvlos_scenario_test(cross_current_alos 0 "reached=true" "final_position_error_m<1" "cross_track_rms_m<2.5")
-auvlos_scenario_test(lawnmower 0 "reached=true" "waypoints_reached=7" "waypoints_total=7")
-auvlos_scenario_test(obstacles_planner 0 "reached=true" "final_position_error_m<3")
+# Statistics count each leg from its own capture (|y_e|, |z_e| < guidance.capture_m) to its end.
+# The seed's mission: all three waypoints, corner overshoot (the turns start at the corners,
+# along-track switching, 3 deg/s reference) under 10 m, no depth excursion on the 5 -> 15 m dive,
+# the last waypoint met at its end plane.
+auvlos_scenario_test(three_wp 0 "reached=true" "waypoints_reached=3" "cross_track_rms_m<3" "cross_track_max_m<10"
+                     "vertical_track_max_m<0.5" "final_position_error_m<0.5")
+auvlos_scenario_test(depth_3d 0 "reached=true" "waypoints_reached=3" "vertical_track_rms_m<0.5" "vertical_track_max_m<1")
+# Plain LOS in the 0.4 m/s cross current settles where its heading atan(y_e / Delta) crabs
+# against the current: sin(psi) = V_c / u_r with u_r = 1.3 + 0.4 sin(psi) through the water,
+# psi = 16.4 deg, y_e = 15 m * tan(psi) = 4.4 m. ALOS removes the offset.
+auvlos_scenario_test(cross_current_los 0 "reached=true" "final_position_error_m>4" "final_position_error_m<5"
+                     "cross_track_rms_m>4")
+auvlos_scenario_test(cross_current_alos 0 "reached=true" "final_position_error_m<0.5" "cross_track_rms_m<1.5")
+# Survey: legs re-captured after each corner and flown within about 1 m RMS; the radius rule
+# meets the last waypoint R = 20 m before it (see the scenario header).
+auvlos_scenario_test(lawnmower 0 "reached=true" "waypoints_reached=7" "waypoints_total=7" "cross_track_rms_m<1.5"
+                     "cross_track_max_m<4" "final_position_error_m<20.5")
+auvlos_scenario_test(obstacles_planner 0 "reached=true" "final_position_error_m<1" "cross_track_rms_m<2")
 auvlos_scenario_test(local_minimum 1 "status=local_minimum" "reached=false")
 # Orbit: settles about 2 U / (w k) = 0.65 m outside the circle (see the scenario header).
 auvlos_scenario_test(orbit_field 0 "reached=true" "captured=true" "cross_track_max_m<1.2" "final_position_error_m<1")
