@@ -1,42 +1,54 @@
-// auvlos from a user's project: a lawnmower leg as a waypoint path, the heading error
-// against the first leg, and the vehicle's velocity rotated from body axes into NED.
+// auvlos from a user's project: a three-leg mission flown by the whole guidance-and-control
+// tick (PathFollower = 3-D LOS guidance + heading/pitch sliding-mode control + speed control).
+// The "vehicle" here is only kinematic: it turns onto the commanded heading and pitch at once
+// and moves at the commanded speed, which is enough to show the API; the simulator and the
+// firmware example fly the same object against real dynamics.
 // Built and run by the test suite (tests/consumers), so this example cannot rot.
 #include <cmath>
 #include <cstdio>
 
-#include <auvlos/math/angles.hpp>
-#include <auvlos/math/rotation.hpp>
-#include <auvlos/path/waypoint_path.hpp>
+#include <auvlos/autopilot/path_follower.hpp>
 
 int main() {
   using auvlos::Status;
   using Vec3 = auvlos::Vec3<double>;
 
-  // Waypoints in NED [m]: 100 m north at 5 m depth, then 100 m east while diving to 10 m.
+  // Waypoints in NED [m] (x north, y east, z down): the last leg dives to 10 m at 1.0 m/s.
   auvlos::WaypointPath<double, 8> path;
   const bool built = path.add(Vec3(0.0, 0.0, 5.0)) == Status::kOk &&
                      path.add(Vec3(100.0, 0.0, 5.0)) == Status::kOk &&
-                     path.add(Vec3(100.0, 100.0, 10.0), 1.3) == Status::kOk;
+                     path.add(Vec3(100.0, 100.0, 10.0), 1.0) == Status::kOk;
   // A repeated waypoint is a degenerate segment: rejected, the path stays as it was.
   const bool rejected = path.add(Vec3(100.0, 100.0, 10.0)) == Status::kDegenerateSegment;
 
-  // Heading error against the first leg (course 0 rad = north) for a vehicle heading
-  // 350 deg: ssa wraps it to the smallest signed angle, +10 deg (turn to starboard).
-  const Vec3 leg = path.position(1) - path.position(0);
-  const double course_rad = std::atan2(leg.y(), leg.x());
-  const double error_rad = auvlos::ssa(course_rad - auvlos::degToRad(350.0));
+  auvlos::PathFollowerParams<double> params;  // defaults: plain LOS, SMC heading and pitch
+  params.guidance.lookahead_h_m = 15.0;       // look-ahead distance Delta_h [m]
+  auvlos::PathFollower<double, 8> follower;
+  if (!built || !rejected || follower.setParams(params) != Status::kOk ||
+      follower.setPath(path) != Status::kOk) {
+    return 1;
+  }
 
-  // Surge 1.3 m/s on heading 90 deg (east), level: the NED velocity points east.
-  const Vec3 vel_ned = auvlos::rotZyx(0.0, 0.0, auvlos::degToRad(90.0)) * Vec3(1.3, 0.0, 0.0);
+  auvlos::NavState<double> nav;
+  nav.pos_ned = Vec3(0.0, 10.0, 5.0);  // start 10 m to starboard of the first leg
+  nav.surge_mps = 1.3;
+  const double dt_s = 0.1;
+  auvlos::PathFollowerOutput<double> out = follower.update(nav, dt_s);
+  // Starboard of the path: LOS turns to port (heading < 0) and the rudder goes to port.
+  const bool turns_to_port = out.guidance.heading_rad < 0.0 && out.command.rudder_rad < 0.0;
 
-  const double expected_length_m = 100.0 + std::sqrt(100.0 * 100.0 + 5.0 * 5.0);
-  const bool ok = built && rejected && path.size() == 3 &&
-                  std::abs(path.length() - expected_length_m) < 1e-9 &&
-                  std::abs(auvlos::radToDeg(error_rad) - 10.0) < 1e-9 &&
-                  (vel_ned - Vec3(0.0, 1.3, 0.0)).norm() < 1e-12;
-
-  std::printf("path: %zu waypoints, %.3f m; heading error %.1f deg; velocity NED (%.2f, %.2f, %.2f) m/s\n",
-              path.size(), path.length(), auvlos::radToDeg(error_rad), vel_ned.x(), vel_ned.y(),
-              vel_ned.z());
-  return ok ? 0 : 1;
+  for (int k = 0; k < 5000 && !out.guidance.finished; ++k) {
+    nav.heading_rad = out.guidance.heading_rad;
+    nav.pitch_rad = out.guidance.pitch_rad;
+    nav.surge_mps = out.guidance.speed_mps;
+    nav.pos_ned += dt_s * nav.surge_mps *
+                   Vec3(std::cos(nav.heading_rad) * std::cos(nav.pitch_rad),
+                        std::sin(nav.heading_rad) * std::cos(nav.pitch_rad), -std::sin(nav.pitch_rad));
+    out = follower.update(nav, dt_s);
+  }
+  const double final_error_m = (nav.pos_ned - path.position(2)).norm();
+  std::printf("segment %zu, finished %d, final error %.2f m, V_e %.2e m^2, last rpm %.0f\n",
+              out.guidance.segment, out.guidance.finished ? 1 : 0, final_error_m, out.guidance.lyapunov,
+              out.command.rpm);
+  return turns_to_port && out.guidance.finished && final_error_m < 1.0 ? 0 : 1;
 }
