@@ -12,7 +12,6 @@
 
 #include <Eigen/LU>
 
-#include "auvlos/math/rotation.hpp"
 
 namespace auvlos::sim {
 namespace {
@@ -55,6 +54,16 @@ struct RollPitchTrig {
 
 RollPitchTrig rollPitchTrig(double phi, double theta) {
   return RollPitchTrig{std::sin(phi), std::cos(phi), std::sin(theta), std::cos(theta)};
+}
+
+// ned_R_body = Rz(ψ) Ry(θ) Rx(φ) in closed form (Fossen 2021, eq. 2.18) from the shared
+// roll/pitch trigonometry: the same matrix as rotZyx without its trigonometry and products.
+Mat3<double> rotZyxFromTrig(const RollPitchTrig& t, double s_psi, double c_psi) {
+  Mat3<double> r;
+  r << c_psi * t.ct, -s_psi * t.cp + c_psi * t.st * t.sp, s_psi * t.sp + c_psi * t.cp * t.st,
+      s_psi * t.ct, c_psi * t.cp + t.sp * t.st * s_psi, -c_psi * t.sp + t.st * s_psi * t.cp,
+      -t.st, t.ct * t.sp, t.ct * t.cp;
+  return r;
 }
 
 // Restoring forces g(η) (Fossen 2021, ch. 4), from the attitude only.
@@ -213,8 +222,10 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   const double psi = eta(5);
 
   // Eq. 1: current in {b}, relative velocity, frame-rotation term of the current.
-  const double u_c = current.speed_mps * std::cos(current.direction_rad - psi);
-  const double v_c = current.speed_mps * std::sin(current.direction_rad - psi);
+  // (no trigonometry without a current: the common case costs nothing)
+  const bool has_current = current.speed_mps != 0.0;
+  const double u_c = has_current ? current.speed_mps * std::cos(current.direction_rad - psi) : 0.0;
+  const double v_c = has_current ? current.speed_mps * std::sin(current.direction_rad - psi) : 0.0;
   Vec6<double> nu_r = nu;
   nu_r(0) -= u_c;
   nu_r(1) -= v_c;
@@ -330,7 +341,7 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   const double sp = trig.sp;
   const double cp = trig.cp;
   const double ct = trig.ct;
-  const Mat3<double> ned_R_body = rotZyx(phi, theta, psi);
+  const Mat3<double> ned_R_body = rotZyxFromTrig(trig, std::sin(psi), std::cos(psi));
   rate.eta.head<3>() = ned_R_body * nu.head<3>();
   const double tt = trig.st / ct;
   rate.eta(3) = nu(3) + sp * tt * nu(4) + cp * tt * nu(5);
