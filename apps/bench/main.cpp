@@ -381,9 +381,14 @@ void BM_ThreeWpMission(benchmark::State& state) {
   double sim_s = 0.0;
   bool reached = true;
   for (auto _ : state) {
-    const sim::RunResult r = sim::runScenario(scenario, quiet);
-    sim_s += r.summary.sim_time_s;
-    reached = reached && r.summary.reached;
+    try {
+      const sim::RunResult r = sim::runScenario(scenario, quiet);
+      sim_s += r.summary.sim_time_s;
+      reached = reached && r.summary.reached;
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
   }
   if (!reached) {
     state.SkipWithError("three_wp did not reach its last waypoint");
