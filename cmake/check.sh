@@ -76,6 +76,12 @@ stage_release() {
   configure release -DAUVLOS_WERROR=ON
   build release
   run_ctest "$BUILD_ROOT/release"
+  # Benchmark smoke run: auvbench still builds and runs (figures are not checked).
+  if [ -x "$BUILD_ROOT/release/apps/bench/auvbench" ]; then
+    "$BUILD_ROOT/release/apps/bench/auvbench" --benchmark_min_time=0.01 >"$BUILD_ROOT/bench-smoke.log" 2>&1 ||
+      { cat "$BUILD_ROOT/bench-smoke.log"; fail "benchmark smoke run"; }
+    say "benchmark smoke run: ok (log: $BUILD_ROOT/bench-smoke.log)"
+  fi
 }
 
 stage_asan() {
