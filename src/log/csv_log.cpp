@@ -55,6 +55,12 @@ void CsvLog::write(const TickSample& s) {
   }
   num(s.v_e_m2);
   line_ += s.status;
+  line_ += ',';
+  line_ += s.nav_health;
+  line_ += ',';
+  line_ += s.nav_action;
+  line_ += ',';
+  appendNumber(line_, s.nav_fix_age_s);
   line_ += '\n';
   file_.stream() << line_;
 }

@@ -67,6 +67,13 @@ std::string toJson(const Summary& s) {
   field("final_position_error_m", jsonNumber(s.final_position_error_m));
   field("wall_time_s", jsonNumber(s.wall_time_s));
   field("real_time_factor", jsonNumber(s.real_time_factor));
+  field("nav_fault_ticks", std::to_string(s.nav_fault_ticks));
+  field("nav_non_finite_ticks", std::to_string(s.nav_non_finite_ticks));
+  field("nav_stale_ticks", std::to_string(s.nav_stale_ticks));
+  field("nav_jump_ticks", std::to_string(s.nav_jump_ticks));
+  field("nav_jumps_accepted", std::to_string(s.nav_jumps_accepted));
+  field("nav_dead_reckoned_ticks", std::to_string(s.nav_dead_reckoned_ticks));
+  field("nav_held_ticks", std::to_string(s.nav_held_ticks));
   field("exit_code", std::to_string(s.exit_code), true);
   return out + "}\n";
 }
@@ -86,6 +93,13 @@ std::string toText(const Summary& s) {
   out += "vertical-track  rms " + fixed(s.vertical_track_rms_m, 3) + " m, max " +
          fixed(s.vertical_track_max_m, 3) + " m (after capture)\n";
   out += "final error     " + fixed(s.final_position_error_m, 2) + " m\n";
+  if (s.nav_fault_ticks + s.nav_non_finite_ticks + s.nav_stale_ticks + s.nav_jump_ticks + s.nav_dead_reckoned_ticks >
+      0) {
+    out += "navigation      " + std::to_string(s.nav_fault_ticks) + " fault ticks: " +
+           std::to_string(s.nav_non_finite_ticks) + " non-finite (held), " + std::to_string(s.nav_stale_ticks) +
+           " stale, " + std::to_string(s.nav_jump_ticks) + " jump, " + std::to_string(s.nav_jumps_accepted) +
+           " jumps accepted, " + std::to_string(s.nav_dead_reckoned_ticks) + " dead-reckoned\n";
+  }
   return out;
 }
 

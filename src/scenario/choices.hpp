@@ -46,6 +46,14 @@ inline const Choices<VerticalControl>& choices<VerticalControl>() {
   return c;
 }
 template <>
+inline const Choices<NavFaultType>& choices<NavFaultType>() {
+  static const Choices<NavFaultType> c{{"drop", NavFaultType::kDrop},
+                                       {"freeze", NavFaultType::kFreeze},
+                                       {"nan", NavFaultType::kNan},
+                                       {"jump", NavFaultType::kJump}};
+  return c;
+}
+template <>
 inline const Choices<Integrator>& choices<Integrator>() {
   static const Choices<Integrator> c{{"rk4", Integrator::kRk4}, {"dopri5", Integrator::kDopri5}};
   return c;

@@ -166,6 +166,9 @@ std::optional<CoreParamError> checkCoreParams(const Scenario& s) {
   if (const Status st = Autopilot<double>().setParams(a); st != Status::kOk) {
     return CoreParamError{"control", refused("autopilot", st)};
   }
+  if (const Status st = NavMonitor<double>().setParams(s.navigation.monitor); st != Status::kOk) {
+    return CoreParamError{"navigation.monitor", refused("navigation-health check", st)};
+  }
   switch (s.path_source) {
     case PathSource::kWaypoints: {
       if (s.waypoints.size() > kSimMaxWaypoints) {

@@ -291,6 +291,26 @@ ScenarioObstacle parseObstacle(const Node& item, const std::string& key, Context
   return ob;
 }
 
+NavFault parseFault(const Node& item, const std::string& key, Context& ctx) {
+  if (!item.IsMap()) {
+    ctx.fail(key, item, "must be a map {type: drop|freeze|nan|jump, t_s: t, duration_s: d} (got " + shown(item) + ")");
+  }
+  checkItemKeys(item, key, ctx, {"type", "t_s", "duration_s", "offset_m"}, {"type", "t_s", "duration_s"});
+  NavFault f;
+  f.type = parseChoice<NavFaultType>(item["type"], key + ".type", ctx);
+  f.t_s = parseNumber(item["t_s"], key + ".t_s", ctx, nonNegative());
+  f.duration_s = parseNumber(item["duration_s"], key + ".duration_s", ctx, positive());
+  if (f.type == NavFaultType::kJump) {
+    if (!item["offset_m"]) {
+      ctx.fail(key + ".offset_m", item, "missing required value (a jump needs its offset)");
+    }
+    f.offset_m = parseVec3(item["offset_m"], key + ".offset_m", ctx);
+  } else if (item["offset_m"]) {
+    ctx.fail(key + ".offset_m", item["offset_m"], "only a jump has an offset");
+  }
+  return f;
+}
+
 // --- the schema ----------------------------------------------------------------------------
 
 template <class T>
@@ -608,6 +628,40 @@ const std::vector<Entry>& schema() {
                        AUVLOS_REF(current.max_speed_deviation_mps), "bound on |V_c - mean|"));
     t.push_back(degrees("current.variation.max_direction_deviation_deg", closed(0, 180),
                         AUVLOS_REF(current.max_direction_deviation_rad), "bound on |beta_c - mean|"));
+    // navigation
+    t.push_back(number("navigation.noise_pos_m", "m", closed(0, 100), AUVLOS_REF(navigation.noise_pos_m),
+                       "standard deviation of the white position noise, per axis"));
+    t.push_back(degrees("navigation.noise_heading_deg", closed(0, 90), AUVLOS_REF(navigation.noise_heading_rad),
+                        "standard deviation of the white heading noise"));
+    t.push_back({{"navigation.faults", "list of {type: drop|freeze|nan|jump, t_s, duration_s, offset_m}", "s, m",
+                  "[]", "t_s >= 0, duration_s > 0; offset_m [x, y, z] for jump only",
+                  "scheduled navigation faults (docs/simulator.md)"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.navigation.faults = parseList<NavFault>(n, k, c, "faults", parseFault);
+                 }});
+    t.push_back(number("navigation.monitor.max_speed_mps", "m/s", positive(),
+                       AUVLOS_REF(navigation.monitor.max_speed_mps),
+                       "health check: fastest credible speed (a farther fix is a jump)"));
+    t.push_back(number("navigation.monitor.jump_margin_m", "m", nonNegative(),
+                       AUVLOS_REF(navigation.monitor.jump_margin_m),
+                       "health check: noise allowed on top of max speed times the fix age"));
+    t.push_back(number("navigation.monitor.still_tolerance_m", "m", nonNegative(),
+                       AUVLOS_REF(navigation.monitor.still_tolerance_m),
+                       "health check: a fix this close to the last one is not new"));
+    t.push_back(number("navigation.monitor.min_moving_speed_mps", "m/s", nonNegative(),
+                       AUVLOS_REF(navigation.monitor.min_moving_speed_mps),
+                       "health check: below this surge a still fix is not stale"));
+    t.push_back(number("navigation.monitor.stale_time_s", "s", positive(), AUVLOS_REF(navigation.monitor.stale_time_s),
+                       "health check: a fix older than this is reported stale"));
+    t.push_back({{"navigation.monitor.confirm_samples", "integer", "-",
+                  std::to_string(defaults().navigation.monitor.confirm_samples), "[1, 65535]",
+                  "health check: consistent fixes that accept a jumped track"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   s.navigation.monitor.confirm_samples =
+                       static_cast<std::uint16_t>(parseInteger(n, k, c, closed(1, 65535)));
+                 }});
     // sim
     t.push_back(number("sim.dt_s", "s", openClosed(0, 1), AUVLOS_REF(sim.dt_s), "control and plant step"));
     t.push_back(number("sim.t_max_s", "s", openClosed(0, kHuge), AUVLOS_REF(sim.t_max_s), "time limit"));

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/guidance/nav_monitor.hpp"
+#include "auvlos/sim/nav/nav_faults.hpp"
 #include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/plant/plant.hpp"
 
@@ -180,7 +182,27 @@ PlantState initialState(const Scenario& s) {
   return x;
 }
 
-TickSample sampleOf(double t_s, const PlantState& x, const Tick& ref) {
+const char* toString(NavAction a) {
+  switch (a) {
+    case NavAction::kUse: return "use";
+    case NavAction::kDeadReckon: return "dead_reckon";
+    case NavAction::kHold: return "hold";
+  }
+  return "unknown";
+}
+
+/// The navigation-health counts of the summary.
+void countNav(Summary& sum, const NavCheck<double>& nav, bool fault_active) {
+  sum.nav_fault_ticks += fault_active ? 1 : 0;
+  sum.nav_non_finite_ticks += nav.health == NavHealth::kNonFinite ? 1 : 0;
+  sum.nav_stale_ticks += nav.health == NavHealth::kStale ? 1 : 0;
+  sum.nav_jump_ticks += nav.health == NavHealth::kJump ? 1 : 0;
+  sum.nav_jumps_accepted += nav.health == NavHealth::kJumpAccepted ? 1 : 0;
+  sum.nav_dead_reckoned_ticks += nav.action == NavAction::kDeadReckon ? 1 : 0;
+  sum.nav_held_ticks += nav.action == NavAction::kHold ? 1 : 0;
+}
+
+TickSample sampleOf(double t_s, const PlantState& x, const Tick& ref, const NavCheck<double>& nav) {
   const auvlos::ActuatorCommand<double>& c = ref.command;
   TickSample smp;
   smp.t_s = t_s;
@@ -195,6 +217,9 @@ TickSample sampleOf(double t_s, const PlantState& x, const Tick& ref) {
   smp.track_error_m = ref.track_error_m;
   smp.v_e_m2 = ref.v_e_m2;
   smp.status = ref.status;
+  smp.nav_health = auvlos::toString(nav.health);
+  smp.nav_action = toString(nav.action);
+  smp.nav_fix_age_s = nav.fix_age_s;
   return smp;
 }
 
@@ -240,6 +265,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   cp.seed = s.sim.seed;
   CurrentModel current(cp);
   TickSource tick(s, path);
+  NavFaultInjector nav_source(s.navigation, s.sim.seed);
+  NavMonitor<double> nav_monitor;
+  require(nav_monitor.setParams(s.navigation.monitor), "navigation.monitor");
 
   const double dt = s.sim.dt_s;
   const auto steps_per_log = static_cast<long>(std::max(1.0, std::round(1.0 / (s.sim.log_rate_hz * dt))));
@@ -256,7 +284,12 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const double t = static_cast<double>(k) * dt;
     const PlantState& x = plant.state();
     const Vec3<double> pos = x.eta.head<3>();
-    const Tick ref = tick.update(navOf(x), x.nu[1], flown_m, dt);
+    // Navigation: truth -> noise and faults -> health check -> what the tick sees. On kHold
+    // the non-finite sample itself goes in and the core holds its last valid command.
+    const NavState<double> nav_sample = nav_source.sample(t, navOf(x));
+    const NavCheck<double> nav = nav_monitor.update(nav_sample, dt);
+    const Tick ref = tick.update(nav.action == NavAction::kHold ? nav_sample : nav.nav, x.nu[1], flown_m, dt);
+    countNav(sum, nav, nav_source.faultActive(t));
     const ActuatorCommand cmd = plantCommand(ref.command);
     const bool switched = ref.segment != last_segment;
     switches += switched ? 1 : 0;
@@ -266,7 +299,8 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     // Capture is re-armed on every leg: a corner's transient (the new leg's cross-track at the
     // switch) is the path's geometry, not a tracking error; from the leg's capture on, every
     // tick counts, overshoots included.
-    leg_captured = leg_captured && !switched;
+    // Re-armed too when a jumped navigation track is taken over: the guidance re-captures.
+    leg_captured = leg_captured && !switched && nav.health != NavHealth::kJumpAccepted;
     if (!leg_captured && std::fabs(y_e) < s.guidance.capture_m && std::fabs(z_e) < s.guidance.capture_m) {
       leg_captured = true;
       if (!sum.captured) {
@@ -291,7 +325,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       last = false;
     }
     if (last || k % steps_per_log == 0) {
-      observer.onSample(sampleOf(t, x, ref));
+      observer.onSample(sampleOf(t, x, ref, nav));
     }
     if (last) {
       sum.sim_time_s = t;

@@ -37,3 +37,7 @@ auvlos_scenario_test(obstacles_planner 0 "reached=true" "final_position_error_m<
 auvlos_scenario_test(local_minimum 1 "status=local_minimum" "reached=false")
 # Orbit: settles about 2 U / (w k) = 0.65 m outside the circle (see the scenario header).
 auvlos_scenario_test(orbit_field 0 "reached=true" "captured=true" "cross_track_max_m<1.2" "final_position_error_m<1")
+# Navigation faults: each kind reported (1 s of NaN at 50 Hz held; drop and freeze stale after
+# 1 s; the jump and its end each taken over), and the mission still completed.
+auvlos_scenario_test(nav_faults 0 "reached=true" "waypoints_reached=2" "nav_non_finite_ticks=50" "nav_held_ticks=50"
+                     "nav_stale_ticks>0" "nav_jumps_accepted=2" "nav_jump_ticks>0" "final_position_error_m<1")

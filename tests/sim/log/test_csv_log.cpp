@@ -63,9 +63,9 @@ TEST_CASE("the log header names every column with its unit in the documented ord
   CHECK(header ==
         "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps,"
         "delta_r_rad,delta_s_rad,n_rpm,delta_r_cmd_rad,delta_s_cmd_rad,n_cmd_rpm,psi_d_rad,theta_d_rad,"
-        "u_d_mps,segment,x_e_m,y_e_m,z_e_m,V_e_m2,status");
+        "u_d_mps,segment,x_e_m,y_e_m,z_e_m,V_e_m2,status,nav_health,nav_action,nav_fix_age_s");
   CHECK(text.substr(header.size() + 1) ==
-        "0.5,1,2,3,0.1,0.2,0.3,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,2,0,0,0,0,finished\n");
+        "0.5,1,2,3,0.1,0.2,0.3,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,2,0,0,0,0,finished,ok,use,0\n");
   std::remove(path.c_str());
 }
 
@@ -114,7 +114,9 @@ TEST_CASE("the summary JSON has every documented key and null for missing statis
   for (const char* key :
        {"scenario", "status", "reached", "waypoints_reached", "waypoints_total", "sim_time_s", "path_length_m",
         "captured", "capture_time_s", "cross_track_rms_m", "cross_track_max_m", "vertical_track_rms_m",
-        "vertical_track_max_m", "final_position_error_m", "wall_time_s", "real_time_factor", "exit_code"}) {
+        "vertical_track_max_m", "final_position_error_m", "wall_time_s", "real_time_factor", "nav_fault_ticks",
+        "nav_non_finite_ticks", "nav_stale_ticks", "nav_jump_ticks", "nav_jumps_accepted", "nav_dead_reckoned_ticks",
+        "nav_held_ticks", "exit_code"}) {
     CAPTURE(key);
     CHECK(json.find(std::string("\"") + key + "\": ") != std::string::npos);
   }

@@ -200,6 +200,7 @@ TEST_CASE("every file of the malformed corpus gives its one message with file li
        "lqr_not_converged.yaml:6: key 'control.heading.lqr': rejected by the LQR heading controller"},
       {"too_many_waypoints.yaml", "too_many_waypoints.yaml:2: key 'waypoints': at most 256 waypoints (got 257)"},
       {"too_many_obstacles.yaml", "too_many_obstacles.yaml:4: key 'planner.obstacles': at most 16 obstacles (got 17)"},
+      {"nav_fault_offset.yaml", "nav_fault_offset.yaml:5: key 'navigation.faults[1].offset_m': only a jump has an offset"},
   }));
   CAPTURE(file);
   const std::string path = sourceDir() + "/tests/scenarios_bad/" + file;
@@ -337,4 +338,32 @@ TEST_CASE("a core refusal caused by an override names the option", "[scenario]")
   CHECK_THAT(e, Contains("inline.yaml: --set control.heading.lqr."));
   CHECK_THAT(e, Contains("key 'control.heading.lqr': rejected by the LQR heading controller"));
   CHECK_THAT(e, Contains("(not_converged)"));
+}
+
+TEST_CASE("the navigation section loads noise faults and the health check limits", "[scenario]") {
+  const Scenario s = loadScenarioFromString(R"(waypoints: [[0, 0, 5], [200, 0, 5]]
+navigation:
+  noise_pos_m: 0.3
+  noise_heading_deg: 2
+  faults:
+    - {type: nan, t_s: 10, duration_s: 0.5}
+    - {type: jump, t_s: 20, duration_s: 5, offset_m: [1, -2, 0]}
+  monitor: {max_speed_mps: 2.5, confirm_samples: 25, stale_time_s: 0.5}
+)",
+                                            "nav.yaml");
+  const auto& n = s.navigation;
+  CHECK_THAT(n.noise_pos_m, WithinAbs(0.3, 1e-15));
+  CHECK_THAT(n.noise_heading_rad, WithinRel(2 * kDeg, 1e-12));
+  REQUIRE(n.faults.size() == 2);
+  CHECK(n.faults[0].type == auvlos::sim::NavFaultType::kNan);
+  CHECK_THAT(n.faults[0].duration_s, WithinAbs(0.5, 0.0));
+  CHECK(n.faults[1].type == auvlos::sim::NavFaultType::kJump);
+  CHECK(n.faults[1].offset_m == auvlos::Vec3<double>(1, -2, 0));
+  CHECK_THAT(n.monitor.max_speed_mps, WithinAbs(2.5, 0.0));
+  CHECK(n.monitor.confirm_samples == 25);
+  CHECK_THAT(n.monitor.stale_time_s, WithinAbs(0.5, 0.0));
+  CHECK_THAT(errorOf("waypoints: [[0, 0, 5], [200, 0, 5]]\nnavigation: {faults: [{type: jump, t_s: 1, duration_s: 1}]}\n"),
+             Contains("key 'navigation.faults[0].offset_m': missing required value (a jump needs its offset)"));
+  CHECK_THAT(errorOf("waypoints: [[0, 0, 5], [200, 0, 5]]\nnavigation: {faults: [{type: stuck, t_s: 1, duration_s: 1}]}\n"),
+             Contains("key 'navigation.faults[0].type': must be one of drop|freeze|nan|jump (got stuck)"));
 }

@@ -14,12 +14,14 @@
 namespace auvlos::sim {
 
 /// The column names, in order.
-inline constexpr std::array<const char*, 28> kCsvColumns{
+/// Columns are only ever appended at the end, so readers by position keep working.
+inline constexpr std::array<const char*, 31> kCsvColumns{
     "t_s",         "x_m",         "y_m",          "z_m",          "phi_rad",         "theta_rad",
     "psi_rad",     "u_mps",       "v_mps",        "w_mps",        "p_radps",         "q_radps",
     "r_radps",     "delta_r_rad", "delta_s_rad",  "n_rpm",        "delta_r_cmd_rad", "delta_s_cmd_rad",
     "n_cmd_rpm",   "psi_d_rad",   "theta_d_rad",  "u_d_mps",      "segment",         "x_e_m",
-    "y_e_m",       "z_e_m",       "V_e_m2",       "status"};
+    "y_e_m",       "z_e_m",       "V_e_m2",       "status",       "nav_health",      "nav_action",
+    "nav_fix_age_s"};
 
 /// Append `value` with 9 significant digits ("%.9g"-like, shortest of fixed/scientific).
 void appendNumber(std::string& out, double value);

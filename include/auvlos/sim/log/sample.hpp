@@ -20,6 +20,9 @@ struct TickSample {
   Vec3<double> track_error_m{Vec3<double>::Zero()};  ///< x_e, y_e, z_e in the path frame [m]
   double v_e_m2{0.0};                             ///< V_e = (y_e^2 + z_e^2) / 2 [m^2]
   const char* status{"ok"};                       ///< guidance status name
+  const char* nav_health{"ok"};                   ///< navigation-health check (NavHealth name)
+  const char* nav_action{"use"};                  ///< use, dead_reckon or hold
+  double nav_fix_age_s{0.0};                      ///< time since the last accepted position fix [s]
 };
 
 }  // namespace auvlos::sim

@@ -3,9 +3,9 @@
 /// docs/scenario-format.md, "Summary").
 ///
 /// Capture: the run is captured at the first tick where |y_e| < guidance.capture_m and
-/// |z_e| < guidance.capture_m (path-frame errors of the active segment). The track statistics
-/// cover the ticks from capture until the mission ends; before capture they are not counted
-/// (an uncaptured run reports them as null).
+/// |z_e| < guidance.capture_m (path-frame errors of the active segment). Capture is re-armed
+/// at every waypoint switch; the track statistics cover each leg's ticks from its capture to
+/// its end (an uncaptured run reports them as null).
 #pragma once
 
 #include <cmath>
@@ -51,6 +51,13 @@ struct Summary {
   double final_position_error_m{std::nan("")};  ///< distance from the end point at the end [m]
   double wall_time_s{0.0};              ///< wall-clock time of the simulation loop [s]
   double real_time_factor{0.0};         ///< sim_time_s / wall_time_s
+  int nav_fault_ticks{0};               ///< ticks with a scheduled navigation fault active
+  int nav_non_finite_ticks{0};          ///< ticks the health check found a non-finite sample (command held)
+  int nav_stale_ticks{0};               ///< ticks reported stale (no new fix for longer than stale_time_s)
+  int nav_jump_ticks{0};                ///< ticks with a rejected position jump
+  int nav_jumps_accepted{0};            ///< jumped tracks confirmed and taken over
+  int nav_dead_reckoned_ticks{0};       ///< ticks flown on a dead-reckoned position
+  int nav_held_ticks{0};                ///< ticks whose command was held
   int exit_code{0};                     ///< 0 completed, 1 failed
 };
 

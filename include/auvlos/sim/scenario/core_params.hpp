@@ -13,6 +13,7 @@
 #include "auvlos/field/orbit_field.hpp"
 #include "auvlos/field/potential_field.hpp"
 #include "auvlos/guidance/los_guidance.hpp"
+#include "auvlos/guidance/nav_monitor.hpp"
 #include "auvlos/planner/field_planner.hpp"
 #include "auvlos/sim/scenario/scenario.hpp"
 

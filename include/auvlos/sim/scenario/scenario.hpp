@@ -14,6 +14,7 @@
 
 #include "auvlos/autopilot/autopilot.hpp"
 #include "auvlos/guidance/los_guidance.hpp"
+#include "auvlos/sim/nav/nav_faults.hpp"
 #include "auvlos/sim/plant/current.hpp"
 #include "auvlos/sim/plant/plant.hpp"
 #include "auvlos/sim/plant/remus100.hpp"
@@ -194,6 +195,7 @@ struct Scenario {
   GuidanceConfig guidance{};
   ControlConfig control{};
   CurrentModelParams current{};             ///< mean current and its variation (seed: sim.seed)
+  NavigationConfig navigation{};             ///< navigation noise, faults and the health check
   SimConfig sim{};
   OutputsConfig outputs{};
 };
