@@ -12,8 +12,9 @@
 
 #include <limits>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
+
+#include "auvlos/control/detail/cholesky.hpp"
 
 #include "auvlos/math/finite.hpp"
 #include "auvlos/status.hpp"
@@ -64,11 +65,13 @@ template <class T, int Nx, int Nu>
     res.status = Status::kNonFiniteInput;
     return res;
   }
-  const Eigen::LLT<MatU> r_llt(r);
-  const Eigen::LDLT<MatX> q_ldlt(q);
-  const T q_floor = -T(100) * std::numeric_limits<T>::epsilon() * (q.cwiseAbs().maxCoeff() + T(1));
-  const bool weights_ok = detail::isSymmetric(q) && detail::isSymmetric(r) && r_llt.info() == Eigen::Success &&
-                          q_ldlt.info() == Eigen::Success && q_ldlt.vectorD().minCoeff() >= q_floor;
+  // R must be positive definite; Q positive semidefinite, checked as Q + delta I > 0 with a
+  // rounding-level delta (a semidefinite Q with an exactly zero eigenvalue is accepted).
+  MatU r_factor;
+  MatX q_factor;
+  const T q_delta = T(100) * std::numeric_limits<T>::epsilon() * (q.cwiseAbs().maxCoeff() + T(1));
+  const bool weights_ok = detail::isSymmetric(q) && detail::isSymmetric(r) && detail::choleskyFactor(r, r_factor) &&
+                          detail::choleskyFactor(MatX(q + q_delta * MatX::Identity()), q_factor);
   if (!weights_ok || max_iterations < 1 || !(tolerance > T(0))) {
     res.status = Status::kInvalidParameter;
     return res;
@@ -78,11 +81,11 @@ template <class T, int Nx, int Nu>
   for (int k = 1; k <= max_iterations; ++k) {
     const Eigen::Matrix<T, Nx, Nu> pb = p * b;
     const MatU s = r + b.transpose() * pb;
-    const Eigen::LLT<MatU> s_llt(s);
-    if (s_llt.info() != Eigen::Success) {
+    MatU s_factor;
+    if (!detail::choleskyFactor(s, s_factor)) {
       break;
     }
-    const Eigen::Matrix<T, Nu, Nx> gain = s_llt.solve(pb.transpose() * a);
+    const Eigen::Matrix<T, Nu, Nx> gain = detail::choleskySolve(s_factor, Eigen::Matrix<T, Nu, Nx>(pb.transpose() * a));
     MatX p_next = q + a.transpose() * p * (a - b * gain);
     p_next = T(0.5) * (p_next + p_next.transpose()).eval();
     res.iterations = k;
@@ -96,8 +99,10 @@ template <class T, int Nx, int Nu>
     if (change <= tolerance * scale) {
       // Gain consistent with the final P.
       const Eigen::Matrix<T, Nx, Nu> pb_final = p * b;
-      const Eigen::LLT<MatU> final_llt(r + b.transpose() * pb_final);
-      res.gain = final_llt.solve(pb_final.transpose() * a);
+      MatU final_factor;
+      if (detail::choleskyFactor(MatU(r + b.transpose() * pb_final), final_factor)) {
+        res.gain = detail::choleskySolve(final_factor, Eigen::Matrix<T, Nu, Nx>(pb_final.transpose() * a));
+      }
       res.status = Status::kOk;
       break;
     }
