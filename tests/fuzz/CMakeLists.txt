@@ -1,0 +1,42 @@
+# Fuzz targets (docs/fuzzing.md). Each target file defines LLVMFuzzerTestOneInput.
+#  - Always (with the tests): a corpus replay runner per target, `fuzz_corpus_<target>` under
+#    ctest, which feeds every file of tests/fuzz/corpus/<target>/ once (any compiler).
+#  - With AUVLOS_BUILD_FUZZERS=ON and clang: the libFuzzer binaries `<target>` themselves
+#    (preset `fuzz`; cmake/check.sh fuzz runs them for a bounded time).
+set(AUVLOS_FUZZ_TARGETS fuzz_guidance_tick fuzz_field_planner)
+if(TARGET auvlos::sim)
+  list(APPEND AUVLOS_FUZZ_TARGETS fuzz_scenario_loader)
+endif()
+
+function(auvlos_fuzz_link target name)
+  target_link_libraries(${target} PRIVATE auvlos::core)
+  if(name STREQUAL "fuzz_scenario_loader")
+    target_link_libraries(${target} PRIVATE auvlos::sim)
+  endif()
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
+  auvlos_set_warnings(${target})
+endfunction()
+
+foreach(name IN LISTS AUVLOS_FUZZ_TARGETS)
+  add_executable(${name}_replay ${name}.cpp corpus_runner.cpp)
+  auvlos_fuzz_link(${name}_replay ${name})
+  add_test(NAME fuzz_corpus_${name}
+           COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+endforeach()
+
+if(NOT AUVLOS_BUILD_FUZZERS)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(WARNING "AUVLOS_BUILD_FUZZERS needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}: "
+                  "only the corpus replay runners are built")
+  return()
+endif()
+foreach(name IN LISTS AUVLOS_FUZZ_TARGETS)
+  add_executable(${name} ${name}.cpp)
+  auvlos_fuzz_link(${name} ${name})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                                         -fno-omit-frame-pointer
+                                         -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

@@ -1,0 +1,5 @@
+--- 
+name: first
+--- 
+name: second
+...

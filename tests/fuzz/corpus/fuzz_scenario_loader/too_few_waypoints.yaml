@@ -1,0 +1,3 @@
+# error class: too few waypoints
+waypoints:
+  - [0, 0, 5]
