@@ -145,7 +145,11 @@ void run(FuzzInput& in) {
     const auvlos::Vec3<T> at = decodePoint(in, start);
     const auto sample = field.evaluate(at);
     AUVLOS_FUZZ_CHECK(namedStatus(sample.status));
-    if (sample.status == auvlos::Status::kOk) {
+    const bool gains_safe = double(fp.attractive_gain) < normSafeBound<T>() &&
+                            double(fp.repulsive_gain) < normSafeBound<T>() &&
+                            double(fp.switch_distance_m) < normSafeBound<T>();
+    if (sample.status == auvlos::Status::kOk && norm_safe && gains_safe && normSafe(at)) {
+      // Same finding: extreme points or gains overflow the force (docs/fuzzing.md).
       AUVLOS_FUZZ_CHECK(auvlos::isFinite(sample.force_ned) && auvlos::isFinite(sample.attractive_force_ned));
       // Not checked: the potential U itself overflows to +inf for finite points beyond about
       // 1e307 m (conic U_att = zeta d* |q - q_goal|), see docs/fuzzing.md, findings.
