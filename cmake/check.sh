@@ -139,13 +139,37 @@ stage_static() {
   say "cppcheck: clean"
 }
 
+# Each libFuzzer target (tests/fuzz, docs/fuzzing.md) built with clang, ASan and UBSan, run
+# for AUVLOS_FUZZ_SECONDS (default 60) on a copy of its seed corpus in the build tree (the
+# repository's corpus is never written); any crash, sanitizer report or invariant trap fails.
+# The corpus replays themselves run under ctest in the release and asan stages.
 stage_fuzz() {
-  if [ ! -d tests/fuzz ] && [ ! -d fuzz ]; then
-    say "no fuzz targets yet: skipped"
+  if [ ! -f tests/fuzz/CMakeLists.txt ]; then
+    say "no fuzz targets (tests/fuzz/): skipped"
     return 0
   fi
-  # Short, bounded runs of each libFuzzer target on its seed corpus go here.
-  say "fuzz smoke runs not written yet: skipped"
+  command -v clang++ >/dev/null || fail "clang++ not found (Debian packages clang, libclang-rt-14-dev)"
+  local seconds=${AUVLOS_FUZZ_SECONDS:-60}
+  local targets=(fuzz_scenario_loader fuzz_guidance_tick fuzz_field_planner)
+  configure fuzz
+  cmake --build "$BUILD_ROOT/fuzz" -j"$JOBS" --target "${targets[@]}" || fail "build of the fuzz targets"
+  local t work log rc
+  for t in "${targets[@]}"; do
+    work="$BUILD_ROOT/fuzz/fuzz-run/$t"
+    rm -rf "$work"
+    mkdir -p "$work/corpus" "$work/artifacts"
+    cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
+    log="$work/fuzz.log"
+    rc=0
+    "$BUILD_ROOT/fuzz/tests/fuzz/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=25 \
+      -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" >"$log" 2>&1 || rc=$?
+    if [ "$rc" -ne 0 ]; then
+      grep -E -A30 'ERROR|invariant|finding|runtime error' "$log" | head -n 60 || tail -n 40 "$log"
+      fail "$t: exit $rc after fuzzing (log: $log, reproducer in $work/artifacts/)"
+    fi
+    say "$t: $(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}') runs in ${seconds} s," \
+        "$(grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -n 1 | grep -o 'cov: [0-9]*' || echo 'cov: ?'), no crash"
+  done
 }
 
 # --- main ------------------------------------------------------------------------------------
