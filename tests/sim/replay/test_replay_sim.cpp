@@ -33,9 +33,10 @@ class Capture : public Observer {
 
 /// three_wp in a cross current with the law's gain set, the first `t_max_s` seconds, logged
 /// at `log_rate_hz`.
-Scenario threeWp(const std::string& law, double log_rate_hz, double t_max_s) {
+Scenario threeWp(const std::string& law, double log_rate_hz, double t_max_s,
+                 const std::string& vertical_control = "pitch") {
   return loadScenario(sourceDir() + "/scenarios/three_wp.yaml",
-                      {"guidance.law=" + law, "guidance.integral_gain_mps=0.5", "guidance.adaptive_gain_h=0.002",
+                      {"control.vertical=" + vertical_control, "guidance.law=" + law, "guidance.integral_gain_mps=0.5", "guidance.adaptive_gain_h=0.002",
                        "guidance.adaptive_gain_v=0.002", "current.speed_mps=0.3", "current.direction_deg=90",
                        "sim.log_rate_hz=" + std::to_string(log_rate_hz), "sim.t_max_s=" + std::to_string(t_max_s)});
 }
@@ -66,63 +67,7 @@ std::string printed(double v) {
   return out;
 }
 
-/// Rows whose printed value of one column differs, and the largest difference.
-struct Mismatch {
-  std::size_t rows{0};
-  double max_abs{0.0};
-  void add(double sim, double replay) {
-    if (printed(sim) != printed(replay)) {
-      ++rows;
-      max_abs = std::max(max_abs, std::fabs(sim - replay));
-    }
-  }
-};
-
 }  // namespace
-
-TEST_CASE("a log of every tick replays to the simulator's printed commands for every law", "[replay]") {
-  const std::string law = GENERATE(as<std::string>{}, "los", "ilos", "alos");
-  CAPTURE(law);
-  const Scenario s = threeWp(law, 50.0, 200.0);
-  Capture cap;
-  runScenario(s, cap);
-  REQUIRE(cap.samples.size() == 10001);  // 200 s at 50 Hz, both ends
-  const std::vector<ReplayRow> rows = replayLog(s, navLogOf(cap.samples));
-  REQUIRE(rows.size() == cap.samples.size());
-  int switches = 0;
-  Mismatch psi, theta, speed, xe, ye, ze, ve, rudder, stern, rpm;
-  std::size_t segment_or_status = 0;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const TickSample& a = cap.samples[i];
-    const ReplayRow& b = rows[i];
-    psi.add(a.psi_d_rad, b.tick.reference.heading_rad);
-    theta.add(a.theta_d_rad, b.tick.command.pitch_cmd_rad);
-    speed.add(a.u_d_mps, b.tick.reference.speed_mps);
-    xe.add(a.track_error_m[0], b.tick.guidance.along_track_m);
-    ye.add(a.track_error_m[1], b.tick.guidance.cross_track_m);
-    ze.add(a.track_error_m[2], b.tick.guidance.vertical_track_m);
-    ve.add(a.v_e_m2, b.tick.guidance.lyapunov);
-    rudder.add(a.commands[0], b.tick.command.rudder_rad);
-    stern.add(a.commands[1], b.tick.command.stern_plane_rad);
-    rpm.add(a.commands[2], b.tick.command.rpm);
-    segment_or_status += (a.segment != static_cast<int>(b.tick.guidance.segment) ||
-                          std::string(a.status) != auvlos::toString(b.tick.status)) ? 1 : 0;
-    switches += b.tick.guidance.switched ? 1 : 0;
-  }
-  CHECK(switches == 1);  // the first leg (200 m) ends within 200 s: switching is exercised
-  CHECK(segment_or_status == 0);
-  CHECK(psi.rows == 0);
-  CHECK(theta.rows == 0);
-  CHECK(speed.rows == 0);
-  CHECK(xe.rows == 0);
-  CHECK(ye.rows == 0);
-  CHECK(ze.rows == 0);
-  CHECK(ve.rows == 0);
-  CHECK(rudder.rows == 0);
-  CHECK(stern.rows == 0);
-  CHECK(rpm.rows == 0);
-  INFO("rudder " << rudder.max_abs << " stern " << stern.max_abs << " rpm " << rpm.max_abs);
-}
 
 namespace {
 
@@ -134,7 +79,9 @@ struct GuidanceGap {
   double pitch_rad{0.0};
   double cross_track_m{0.0};
   double vertical_track_m{0.0};
+  std::size_t printed_actuator_rows{0};  ///< rows where printed rudder, stern plane or rpm commands differ
   std::size_t segment_rows{0};  ///< rows with another segment or status
+  int switches{0};              ///< waypoint switches in the replay
 };
 
 GuidanceGap gapOf(const std::vector<TickSample>& sim, const std::vector<ReplayRow>& rows) {
@@ -157,22 +104,57 @@ GuidanceGap gapOf(const std::vector<TickSample>& sim, const std::vector<ReplayRo
                                  printed(a.theta_d_rad) != printed(b.command.pitch_cmd_rad);
     g.printed_geometry_rows += geometry_differs ? 1 : 0;
     g.printed_command_rows += command_differs ? 1 : 0;
+    const bool actuator_differs = printed(a.commands[0]) != printed(b.command.rudder_rad) ||
+                                  printed(a.commands[1]) != printed(b.command.stern_plane_rad) ||
+                                  printed(a.commands[2]) != printed(b.command.rpm);
+    g.printed_actuator_rows += actuator_differs ? 1 : 0;
+    g.switches += b.guidance.switched ? 1 : 0;
     g.segment_rows += (a.segment != static_cast<int>(b.guidance.segment) ||
                        std::string(a.status) != auvlos::toString(b.status)) ? 1 : 0;
   }
   return g;
 }
 
+/// The samples of a run of `s`.
+std::vector<TickSample> flown(const Scenario& s) {
+  Capture cap;
+  runScenario(s, cap);
+  return cap.samples;
+}
+
 }  // namespace
+
+TEST_CASE("a log of every tick replays to the simulator's printed commands for every law", "[replay]") {
+  const std::string law = GENERATE(as<std::string>{}, "los", "ilos", "alos");
+  CAPTURE(law);
+  const Scenario s = threeWp(law, 50.0, 200.0);
+  const std::vector<TickSample> sim = flown(s);
+  REQUIRE(sim.size() == 10001);  // 200 s at 50 Hz, both ends
+  const GuidanceGap g = gapOf(sim, replayLog(s, navLogOf(sim)));
+  CHECK(g.switches == 1);  // the first leg (200 m) ends within 200 s: switching is exercised
+  CHECK(g.segment_rows == 0);
+  CHECK(g.printed_geometry_rows == 0);
+  CHECK(g.printed_command_rows == 0);
+  CHECK(g.printed_actuator_rows == 0);
+}
+
+TEST_CASE("a log of every tick replays depth hold to the simulator's printed pitch commands", "[replay]") {
+  const Scenario s = threeWp("ilos", 50.0, 200.0, "depth");
+  const std::vector<TickSample> sim = flown(s);
+  const GuidanceGap g = gapOf(sim, replayLog(s, navLogOf(sim)));
+  CHECK(g.segment_rows == 0);
+  CHECK(g.printed_geometry_rows == 0);
+  CHECK(g.printed_command_rows == 0);  // theta_d here is depth hold's, from the leg's depth
+  CHECK(g.printed_actuator_rows == 0);
+}
 
 TEST_CASE("a log at a fifth of the control rate replays plain LOS exactly and ILOS and ALOS within tolerance", "[replay]") {
   const std::string law = GENERATE(as<std::string>{}, "los", "ilos", "alos");
   CAPTURE(law);
   const Scenario s = threeWp(law, 10.0, 200.0);
-  Capture cap;
-  runScenario(s, cap);
-  REQUIRE(cap.samples.size() == 2001);  // every 5th tick of 50 Hz
-  const GuidanceGap g = gapOf(cap.samples, replayLog(s, navLogOf(cap.samples)));
+  const std::vector<TickSample> sim = flown(s);
+  REQUIRE(sim.size() == 2001);  // every 5th tick of 50 Hz
+  const GuidanceGap g = gapOf(sim, replayLog(s, navLogOf(sim)));
   INFO(law << " max |d psi_d| " << g.heading_rad << " rad, max |d theta_d| " << g.pitch_rad << " rad");
   // Segment, errors and V_e depend on the position alone: exact for every law.
   CHECK(g.segment_rows == 0);
