@@ -45,7 +45,8 @@ bool isSymmetric(const Eigen::Matrix<T, N, N>& m) noexcept {
 }
 }  // namespace detail
 
-/// Solve the DARE for x⁺ = A x + B u with weights Q (Nx×Nx, symmetric, positive
+/// Solve the DARE P = AᵀPA − AᵀPB (R + BᵀPB)⁻¹ BᵀPA + Q by structure-preserving doubling,
+/// for x⁺ = A x + B u with weights Q (Nx×Nx, symmetric, positive
 /// semidefinite) and R (Nu×Nu, symmetric, positive definite).
 /// @param max_iterations budget, >= 1
 /// @param tolerance relative stopping tolerance, > 0
@@ -76,37 +77,52 @@ template <class T, int Nx, int Nu>
     res.status = Status::kInvalidParameter;
     return res;
   }
-  MatX p = q;
+  // Structure-preserving doubling (Chu, Fan & Lin 2005; Anderson 1978): H_k converges to P
+  // quadratically, where the plain Riccati recursion converges only linearly with the square
+  // of the slowest closed-loop pole (thousands of iterations for a heading loop with a weakly
+  // weighted integral state; a dozen here).
+  //   W = I + G H,  A+ = A W^-1 A,  G+ = G + A W^-1 G A^T,  H+ = H + A^T H W^-1 A,
+  // starting from A_0 = A, G_0 = B R^-1 B^T, H_0 = Q.
+  MatX ak = a;
+  MatX gk = b * detail::choleskySolve(r_factor, Eigen::Matrix<T, Nu, Nx>(b.transpose()));
+  MatX hk = q;
   res.status = Status::kNotConverged;
   for (int k = 1; k <= max_iterations; ++k) {
-    const Eigen::Matrix<T, Nx, Nu> pb = p * b;
-    const MatU s = r + b.transpose() * pb;
-    MatU s_factor;
-    if (!detail::choleskyFactor(s, s_factor)) {
+    const MatX w = MatX::Identity() + gk * hk;
+    Eigen::Matrix<T, Nx, 3 * Nx> rhs;
+    rhs << ak, gk, hk.transpose();  // one factorisation of W for W^-1 A, W^-1 G; H is symmetric
+    Eigen::Matrix<T, Nx, 3 * Nx> sol;
+    if (!detail::luSolve(w, rhs, sol)) {
       break;
     }
-    const Eigen::Matrix<T, Nu, Nx> gain = detail::choleskySolve(s_factor, Eigen::Matrix<T, Nu, Nx>(pb.transpose() * a));
-    MatX p_next = q + a.transpose() * p * (a - b * gain);
-    p_next = T(0.5) * (p_next + p_next.transpose()).eval();
+    const MatX w_inv_a = sol.template leftCols<Nx>();
+    const MatX w_inv_g = sol.template middleCols<Nx>(Nx);
+    MatX h_next = hk + ak.transpose() * hk * w_inv_a;
+    MatX g_next = gk + ak * w_inv_g * ak.transpose();
+    h_next = T(0.5) * (h_next + h_next.transpose()).eval();
+    g_next = T(0.5) * (g_next + g_next.transpose()).eval();
+    const MatX a_next = ak * w_inv_a;
     res.iterations = k;
-    if (!isFinite(p_next)) {
+    if (!isFinite(h_next) || !isFinite(g_next) || !isFinite(a_next)) {
       break;
     }
-    const T change = (p_next - p).cwiseAbs().maxCoeff();
-    const T scale = p_next.cwiseAbs().maxCoeff();
-    p = p_next;
-    res.gain = gain;
+    const T change = (h_next - hk).cwiseAbs().maxCoeff();
+    const T scale = h_next.cwiseAbs().maxCoeff();
+    ak = a_next;
+    gk = g_next;
+    hk = h_next;
+    const Eigen::Matrix<T, Nx, Nu> pb = hk * b;
+    MatU s_factor;
+    if (!detail::choleskyFactor(MatU(r + b.transpose() * pb), s_factor)) {
+      break;
+    }
+    res.gain = detail::choleskySolve(s_factor, Eigen::Matrix<T, Nu, Nx>(pb.transpose() * a));
     if (change <= tolerance * scale) {
-      // Gain consistent with the final P.
-      const Eigen::Matrix<T, Nx, Nu> pb_final = p * b;
-      MatU final_factor;
-      if (detail::choleskyFactor(MatU(r + b.transpose() * pb_final), final_factor)) {
-        res.gain = detail::choleskySolve(final_factor, Eigen::Matrix<T, Nu, Nx>(pb_final.transpose() * a));
-      }
       res.status = Status::kOk;
       break;
     }
   }
+  const MatX p = hk;
   res.cost = p;
   return res;
 }

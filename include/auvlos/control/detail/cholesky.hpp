@@ -65,3 +65,49 @@ Eigen::Matrix<T, N, M> choleskySolve(const Eigen::Matrix<T, N, N>& l, const Eige
 }
 
 }  // namespace auvlos::detail
+
+namespace auvlos::detail {
+
+/// Solve w x = b (general square w, every column of b) by Gaussian elimination with partial
+/// pivoting, as plain loops for the same reason as the Cholesky above.
+/// @return false when w is singular to working precision (a pivot of zero or not finite)
+template <class T, int N, int M>
+bool luSolve(Eigen::Matrix<T, N, N> w, Eigen::Matrix<T, N, M> b, Eigen::Matrix<T, N, M>& x) noexcept {
+  using std::fabs;
+  for (int col = 0; col < N; ++col) {
+    int pivot_row = col;
+    for (int i = col + 1; i < N; ++i) {
+      pivot_row = fabs(w(i, col)) > fabs(w(pivot_row, col)) ? i : pivot_row;
+    }
+    const T pivot = w(pivot_row, col);
+    if (!(fabs(pivot) > T(0))) {  // also rejects NaN
+      return false;
+    }
+    if (pivot_row != col) {
+      w.row(pivot_row).swap(w.row(col));
+      b.row(pivot_row).swap(b.row(col));
+    }
+    for (int i = col + 1; i < N; ++i) {
+      const T f = w(i, col) / pivot;
+      for (int j = col; j < N; ++j) {
+        w(i, j) -= f * w(col, j);
+      }
+      for (int j = 0; j < M; ++j) {
+        b(i, j) -= f * b(col, j);
+      }
+    }
+  }
+  for (int c = 0; c < M; ++c) {
+    for (int i = N - 1; i >= 0; --i) {
+      T s = b(i, c);
+      for (int k = i + 1; k < N; ++k) {
+        s -= w(i, k) * b(k, c);
+      }
+      b(i, c) = s / w(i, i);
+    }
+  }
+  x = b;
+  return true;
+}
+
+}  // namespace auvlos::detail
