@@ -182,15 +182,6 @@ PlantState initialState(const Scenario& s) {
   return x;
 }
 
-const char* toString(NavAction a) {
-  switch (a) {
-    case NavAction::kUse: return "use";
-    case NavAction::kDeadReckon: return "dead_reckon";
-    case NavAction::kHold: return "hold";
-  }
-  return "unknown";
-}
-
 /// The navigation-health counts of the summary.
 void countNav(Summary& sum, const NavCheck<double>& nav, bool fault_active) {
   sum.nav_fault_ticks += fault_active ? 1 : 0;
@@ -218,7 +209,7 @@ TickSample sampleOf(double t_s, const PlantState& x, const Tick& ref, const NavC
   smp.v_e_m2 = ref.v_e_m2;
   smp.status = ref.status;
   smp.nav_health = auvlos::toString(nav.health);
-  smp.nav_action = toString(nav.action);
+  smp.nav_action = auvlos::toString(nav.action);
   smp.nav_fix_age_s = nav.fix_age_s;
   return smp;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "auvlos/guidance/nav_monitor.hpp"
 
@@ -191,4 +192,15 @@ TEMPLATE_TEST_CASE("random samples with faults never give a non-finite state", "
     REQUIRE(auvlos::isFinite(c.nav));
     REQUIRE(std::isfinite(c.fix_age_s));
   }
+}
+
+TEST_CASE("health and action names are the ones the simulator log documents", "[nav_monitor]") {
+  CHECK(std::string(auvlos::toString(NavHealth::kOk)) == "ok");
+  CHECK(std::string(auvlos::toString(NavHealth::kNonFinite)) == "non_finite");
+  CHECK(std::string(auvlos::toString(NavHealth::kStale)) == "stale");
+  CHECK(std::string(auvlos::toString(NavHealth::kJump)) == "jump");
+  CHECK(std::string(auvlos::toString(NavHealth::kJumpAccepted)) == "jump_accepted");
+  CHECK(std::string(auvlos::toString(NavAction::kUse)) == "use");
+  CHECK(std::string(auvlos::toString(NavAction::kDeadReckon)) == "dead_reckon");
+  CHECK(std::string(auvlos::toString(NavAction::kHold)) == "hold");
 }

@@ -74,6 +74,16 @@ constexpr const char* toString(NavHealth h) noexcept {
   return "unknown";
 }
 
+/// Short, stable name of an action (for logs).
+constexpr const char* toString(NavAction a) noexcept {
+  switch (a) {
+    case NavAction::kUse: return "use";
+    case NavAction::kDeadReckon: return "dead_reckon";
+    case NavAction::kHold: return "hold";
+  }
+  return "unknown";
+}
+
 /// Result of one check.
 template <class T>
 struct NavCheck {
