@@ -331,11 +331,10 @@ sim: {dt_s: 0.05, log_rate_hz: 5}
 }
 
 TEST_CASE("a core refusal caused by an override names the option", "[scenario]") {
-  const std::string text = "waypoints: [[0, 0, 5], [200, 0, 5]]\ncontrol: {heading: {law: lqr}}\nsim: {dt_s: 0.001, log_rate_hz: 1}\n";
+  const std::string text = "waypoints: [[0, 0, 5], [200, 0, 5]]\ncontrol: {heading: {law: lqr}}\n";
   CHECK(errorOf(text).empty());
-  const std::string e = errorOf(text, {"control.heading.lqr.r_rudder=1e9", "control.heading.lqr.q_heading=1e-9",
-                                       "control.heading.lqr.q_rate=0", "control.heading.lqr.q_integral=0"});
-  CHECK_THAT(e, Contains("inline.yaml: --set control.heading.lqr."));
+  const std::string e = errorOf(text, {"control.heading.lqr.r_rudder=1e-300"});
+  CHECK_THAT(e, Contains("inline.yaml: --set control.heading.lqr.r_rudder=1e-300: "));
   CHECK_THAT(e, Contains("key 'control.heading.lqr': rejected by the LQR heading controller"));
   CHECK_THAT(e, Contains("(not_converged)"));
 }
