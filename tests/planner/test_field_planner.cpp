@@ -249,3 +249,57 @@ TEMPLATE_TEST_CASE("planning and sampling allocate nothing on the heap", "[plann
   CHECK(planned.status == Status::kOk);
   CHECK(sampled.status == Status::kOk);
 }
+
+// Fuzz finding (tests/fuzz/corpus/fuzz_field_planner/finding_step_jumps_obstacle.bin, decoded):
+// a streamline step far longer than a small obstacle lands beyond it, so the endpoint is
+// clear while the step itself, and the plan's segment along it, cuts the obstacle.
+TEMPLATE_TEST_CASE("a long step never jumps over a small obstacle on the way to the goal", "[planner]", float,
+                   double) {
+  using T = TestType;
+  using V = auvlos::Vec3<T>;
+  auvlos::FieldPlannerParams<T> params;
+  params.step_m = T(1750);  // one step from the start would reach the goal 160 m away
+  params.goal_tolerance_m = T(27);
+  const V start(-60, 0, 10);
+  auvlos::WaypointPath<T, 32> path;
+
+  // Obstacle of radius 1 cm on the start-goal line. Start, goal and obstacle centre are on
+  // one line parallel to x, so the force (attraction towards the goal, repulsion away from the
+  // centre) points along that line everywhere on it and the streamline cannot leave it: it
+  // cannot get past the obstacle, and no plan may be reported as reaching the goal.
+  Field<T> on_line;
+  REQUIRE(on_line.setGoal(V(100, 0, 10)) == Status::kOk);
+  REQUIRE(on_line.addObstacle(V(30, 0, 10), T(0.01)) == Status::kOk);
+  const auto blocked = auvlos::planPath(on_line, start, params, path);
+  CHECK(blocked.status != Status::kOk);
+  CHECK(blocked.final_pos_ned.x() < T(30));
+  requireClearOfObstacles(on_line, path);
+
+  // The obstacle half a metre off the line, radius 1 m: the line still cuts it, but the
+  // streamline can go round; a plan reported as reaching the goal must be clear of it.
+  Field<T> off_line;
+  REQUIRE(off_line.setGoal(V(100, 0, 10)) == Status::kOk);
+  REQUIRE(off_line.addObstacle(V(30, T(0.5), 10), T(1)) == Status::kOk);
+  const auto around = auvlos::planPath(off_line, start, params, path);
+  INFO("status " << auvlos::toString(around.status) << " waypoints " << path.size());
+  CHECK(around.status == Status::kOk);
+  requireClearOfObstacles(off_line, path);
+}
+
+// The straight link from the streamline's last point (within the goal tolerance) to the goal
+// is a segment of the plan too.
+TEMPLATE_TEST_CASE("the last link into the goal is clear even with a wide goal tolerance", "[planner]", float,
+                   double) {
+  using T = TestType;
+  using V = auvlos::Vec3<T>;
+  auvlos::FieldPlannerParams<T> params;
+  params.goal_tolerance_m = T(30);  // reached at x = 70, 15 m before an obstacle at x = 85
+  Field<T> field;
+  REQUIRE(field.setGoal(V(100, 0, 10)) == Status::kOk);
+  REQUIRE(field.addObstacle(V(85, T(0.5), 10), T(1)) == Status::kOk);
+  auvlos::WaypointPath<T, 32> path;
+  const auto result = auvlos::planPath(field, V(0, 0, 10), params, path);
+  INFO("status " << auvlos::toString(result.status) << " waypoints " << path.size());
+  CHECK(result.status == Status::kOk);
+  requireClearOfObstacles(field, path);
+}

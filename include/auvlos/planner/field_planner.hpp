@@ -3,11 +3,13 @@
 /// start towards the goal in steps of ds, and decimate the streamline into a `WaypointPath`
 /// for LOS guidance (seed §2–3; design: "Planner").
 ///
-/// Streamline: q_{k+1} = q_k + min(ds, |q_k - q_goal|) F(q_k)/|F(q_k)|. A step that would end
-/// inside an obstacle is halved (up to `kMaxStepHalvings` times).
+/// Streamline: q_{k+1} = q_k + min(ds, |q_k - q_goal|) F(q_k)/|F(q_k)|. A step whose straight
+/// segment would touch an obstacle is halved (up to `kMaxStepHalvings` times); checking the
+/// segment, not only its end, keeps a long step from jumping over a small obstacle.
 ///
 /// Stopping, in this order at every step:
-///  - |q - q_goal| <= goal tolerance: reached (kOk);
+///  - |q - q_goal| <= goal tolerance and the straight link from q to the goal is clear of every
+///    obstacle: reached (kOk);
 ///  - |F| < min_force away from the goal: a stationary point of U (kLocalMinimum);
 ///  - stall: over each window of W steps the net displacement is below stall_fraction W ds,
 ///    i.e. the streamline oscillates in a well (kLocalMinimum; seed §2.3, Fig. 3);
@@ -17,8 +19,10 @@
 /// more than max_heading_change since the last waypoint, or when it is max_spacing from it,
 /// provided it is at least min_segment from it. Independently, when the straight segment
 /// from the last waypoint to the current point would cut an obstacle, the previous point
-/// (whose segment was clear) becomes a waypoint. Hence every waypoint and every segment of
-/// the plan lies outside every obstacle.
+/// (whose segment was clear) becomes a waypoint. Every streamline step and the final link to
+/// the goal are clear, so this always finds a clear segment; `PathDecimator::append`, the one
+/// place a waypoint enters the path, still refuses (kNoProgress) any segment that is not.
+/// Hence on kOk every waypoint and every segment of the plan lies outside every obstacle.
 #pragma once
 
 #include <array>
@@ -100,7 +104,7 @@ FieldPlanResult<T> traceStreamline(const PotentialField<T, K>& field, const Vec3
     const T distance = (pos - field.goal()).norm();
     out.final_pos_ned = pos;
     out.distance_to_goal_m = distance;
-    if (distance <= p.goal_tolerance_m) {
+    if (distance <= p.goal_tolerance_m && field.segmentClearance(pos, field.goal()) > T(0)) {
       out.status = Status::kOk;
       return out;
     }
@@ -117,11 +121,11 @@ FieldPlanResult<T> traceStreamline(const PotentialField<T, K>& field, const Vec3
     const Vec3<T> dir = force / magnitude;
     T step = p.step_m < distance ? p.step_m : distance;
     Vec3<T> next = pos + step * dir;
-    for (int i = 0; i < kMaxStepHalvings && !(field.clearance(next) > T(0)); ++i) {
+    for (int i = 0; i < kMaxStepHalvings && !(field.segmentClearance(pos, next) > T(0)); ++i) {
       step *= T(0.5);
       next = pos + step * dir;
     }
-    if (!(field.clearance(next) > T(0)) || !isFinite(next)) {
+    if (!(field.segmentClearance(pos, next) > T(0)) || !isFinite(next)) {
       out.status = Status::kNoProgress;
       return out;
     }
@@ -167,6 +171,8 @@ Status checkStart(const PotentialField<T, K>& field, const Vec3<T>& start_ned, c
 
 /// Builds the waypoint path from streamline points; holds the newest waypoint back so the
 /// goal can replace it when the two would be closer than the minimum segment.
+/// Relies on `traceStreamline`: the segment between consecutive streamline points, and from
+/// the last one to the goal, is clear of every obstacle.
 template <class T, std::size_t K, std::size_t N>
 class PathDecimator {
  public:
@@ -177,7 +183,7 @@ class PathDecimator {
     path_.clear();
     last_wp_ = start_ned;
     prev_ = start_ned;
-    return path_.add(start_ned);
+    return path_.add(start_ned);  // the first waypoint: no segment yet
   }
 
   /// One streamline point with the unit direction of the step that reached it.
@@ -187,8 +193,8 @@ class PathDecimator {
       has_ref_dir_ = true;
     }
     Status st = Status::kOk;
-    if (!(field_.segmentClearance(last_wp_, pos) > T(0)) && !(prev_ == last_wp_)) {
-      st = emit(prev_);
+    if (!(field_.segmentClearance(last_wp_, pos) > T(0))) {
+      st = emit(prev_);  // last_wp_ -> prev_ was clear; prev_ -> pos is a (clear) streamline step
       ref_dir_ = dir;
     } else {
       const T spacing = (pos - last_wp_).norm();
@@ -219,12 +225,12 @@ class PathDecimator {
       return Status::kOk;  // already there
     }
     if (!(field_.segmentClearance(last, goal_ned) > T(0)) && (prev_ - last).norm() >= path_.minSegmentLength()) {
-      const Status st = path_.add(prev_);
+      const Status st = append(prev_);  // the streamline's last point: its link to the goal is clear
       if (st != Status::kOk) {
         return st;
       }
     }
-    return path_.add(goal_ned);
+    return append(goal_ned);
   }
 
  private:
@@ -243,7 +249,17 @@ class PathDecimator {
 
   Status commitPending() noexcept {
     has_pending_ = false;
-    return path_.add(pending_);
+    return append(pending_);
+  }
+
+  /// The one place a waypoint after the start enters the path: only with a clear segment
+  /// from the path's last waypoint. @return kOk, kNoProgress (the segment would touch an
+  /// obstacle; nothing added) or the status of `WaypointPath::add`
+  Status append(const Vec3<T>& p) noexcept {
+    if (!(field_.segmentClearance(path_.position(path_.size() - 1), p) > T(0))) {
+      return Status::kNoProgress;
+    }
+    return path_.add(p);
   }
 
   const PotentialField<T, K>& field_;     ///< obstacles for the clearance checks
