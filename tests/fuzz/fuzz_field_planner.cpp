@@ -40,7 +40,12 @@ bool namedStatus(auvlos::Status s) { return std::strcmp(auvlos::toString(s), "un
 
 template <class T>
 auvlos::Vec3<T> decodePoint(FuzzInput& in, const auvlos::Vec3<T>& def) {
-  return auvlos::Vec3<T>(in.scalar(def.x()), in.scalar(def.y()), in.scalar(def.z()));
+  // Named locals: the evaluation order of constructor arguments is unspecified, and a corpus
+  // file must decode the same way under every compiler.
+  const T x = in.scalar(def.x());
+  const T y = in.scalar(def.y());
+  const T z = in.scalar(def.z());
+  return auvlos::Vec3<T>(x, y, z);
 }
 
 template <class T>

@@ -135,7 +135,10 @@ auvlos::WaypointPath<T, kCapacity> decodePath(FuzzInput& in) {
   for (std::size_t i = 0; i < n; ++i) {
     const T north = T(30) * T(i / 2 + i % 2);
     const T east = T(30) * T((i / 2) % 2);
-    const auvlos::Vec3<T> pos(in.scalar(north), in.scalar(east), in.scalar(T(5) + T(2) * T(i)));
+    const T x = in.scalar(north);  // named locals: argument evaluation order is unspecified
+    const T y = in.scalar(east);
+    const T z = in.scalar(T(5) + T(2) * T(i));
+    const auvlos::Vec3<T> pos(x, y, z);
     const std::uint8_t kind = in.byte();
     const auvlos::Status s = (kind & 1U) != 0 ? path.add(pos, in.scalar(T(1.5))) : path.add(pos);
     (void)s;  // refused points leave the path unchanged (its own contract, tested in tests/path)
