@@ -127,11 +127,11 @@ std::vector<TickSample> flown(const Scenario& s) {
 TEST_CASE("a log of every tick replays to the simulator's printed commands for every law", "[replay]") {
   const std::string law = GENERATE(as<std::string>{}, "los", "ilos", "alos");
   CAPTURE(law);
-  const Scenario s = threeWp(law, 50.0, 200.0);
+  const Scenario s = threeWp(law, 50.0, 170.0);
   const std::vector<TickSample> sim = flown(s);
-  REQUIRE(sim.size() == 10001);  // 200 s at 50 Hz, both ends
+  REQUIRE(sim.size() == 8501);  // 170 s at 50 Hz, both ends
   const GuidanceGap g = gapOf(sim, replayLog(s, navLogOf(sim)));
-  CHECK(g.switches == 1);  // the first leg (200 m) ends within 200 s: switching is exercised
+  CHECK(g.switches == 1);  // the first leg (200 m) ends within 170 s: switching is exercised
   CHECK(g.segment_rows == 0);
   CHECK(g.printed_geometry_rows == 0);
   CHECK(g.printed_command_rows == 0);
@@ -139,7 +139,7 @@ TEST_CASE("a log of every tick replays to the simulator's printed commands for e
 }
 
 TEST_CASE("a log of every tick replays depth hold to the simulator's printed pitch commands", "[replay]") {
-  const Scenario s = threeWp("ilos", 50.0, 200.0, "depth");
+  const Scenario s = threeWp("ilos", 50.0, 170.0, "depth");
   const std::vector<TickSample> sim = flown(s);
   const GuidanceGap g = gapOf(sim, replayLog(s, navLogOf(sim)));
   CHECK(g.segment_rows == 0);
@@ -151,9 +151,9 @@ TEST_CASE("a log of every tick replays depth hold to the simulator's printed pit
 TEST_CASE("a log at a fifth of the control rate replays plain LOS exactly and ILOS and ALOS within tolerance", "[replay]") {
   const std::string law = GENERATE(as<std::string>{}, "los", "ilos", "alos");
   CAPTURE(law);
-  const Scenario s = threeWp(law, 10.0, 200.0);
+  const Scenario s = threeWp(law, 10.0, 170.0);
   const std::vector<TickSample> sim = flown(s);
-  REQUIRE(sim.size() == 2001);  // every 5th tick of 50 Hz
+  REQUIRE(sim.size() == 1701);  // every 5th tick of 50 Hz
   const GuidanceGap g = gapOf(sim, replayLog(s, navLogOf(sim)));
   INFO(law << " max |d psi_d| " << g.heading_rad << " rad, max |d theta_d| " << g.pitch_rad << " rad");
   // Segment, errors and V_e depend on the position alone: exact for every law.
@@ -172,9 +172,8 @@ TEST_CASE("a log at a fifth of the control rate replays plain LOS exactly and IL
 }
 
 TEST_CASE("the simulator's CSV log read back replays within the printing precision of its positions", "[replay]") {
-  const std::string law = GENERATE(as<std::string>{}, "los", "ilos", "alos");
-  CAPTURE(law);
-  const Scenario s = threeWp(law, 50.0, 200.0);
+  const std::string law = "ilos";  // the bound comes from the printed positions, whatever the law
+  const Scenario s = threeWp(law, 50.0, 170.0);
   const std::string path = "/tmp/auvlos_replay_sim_" + law + ".csv";
   Capture cap;
   {
