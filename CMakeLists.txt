@@ -43,6 +43,29 @@ target_include_directories(auvlos_core INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(auvlos_core INTERFACE Eigen3::Eigen)
 
+# --- auvlos::c: the C API (include/auvlos/auvlos.h), a small static library over the core ---
+# Built in every build, host and cross. auvlos_real_t is float with AUVLOS_C_FLOAT (default
+# on for a float firmware target), double otherwise; the choice is a PUBLIC definition, so
+# every user of auvlos::c compiles with the library's scalar.
+if(AUVLOS_FW_SCALAR STREQUAL "float")
+  set(AUVLOS_C_FLOAT_DEFAULT ON)
+else()
+  set(AUVLOS_C_FLOAT_DEFAULT OFF)
+endif()
+option(AUVLOS_C_FLOAT "auvlos::c uses float as auvlos_real_t (else double)" ${AUVLOS_C_FLOAT_DEFAULT})
+add_library(auvlos_c STATIC src/capi/auvlos_capi.cpp)
+add_library(auvlos::c ALIAS auvlos_c)
+set_target_properties(auvlos_c PROPERTIES EXPORT_NAME c)
+target_include_directories(auvlos_c PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(auvlos_c PRIVATE auvlos::core)
+target_compile_options(auvlos_c PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
+if(AUVLOS_C_FLOAT)
+  target_compile_definitions(auvlos_c PUBLIC AUVLOS_C_USE_FLOAT)
+endif()
+auvlos_set_warnings(auvlos_c)
+
 if(AUVLOS_BUILD_SIM)
   add_subdirectory(src)
 endif()

@@ -12,11 +12,13 @@ set(AUVLOS_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/auvlos"
 mark_as_advanced(AUVLOS_INSTALL_CMAKEDIR)
 
 # --- core: the public headers (all but the simulator's) ------------------------------------
-install(TARGETS auvlos_core EXPORT auvlosCoreTargets)
+# and the C API library auvlos::c with its header auvlos/auvlos.h.
+install(TARGETS auvlos_core auvlos_c EXPORT auvlosCoreTargets
+        ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT auvlos_core)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/auvlos"
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
         COMPONENT auvlos_core
-        FILES_MATCHING PATTERN "*.hpp"
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h"
         PATTERN "sim" EXCLUDE)
 install(EXPORT auvlosCoreTargets
         NAMESPACE auvlos::
@@ -47,13 +49,9 @@ configure_package_config_file(
   "${PROJECT_SOURCE_DIR}/cmake/auvlosConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/auvlosConfig.cmake"
   INSTALL_DESTINATION "${AUVLOS_INSTALL_CMAKEDIR}")
-# A header-only install does not care about the architecture; one with the static
-# simulator library does.
-if(AUVLOS_CONFIG_HAS_SIM)
-  set(auvlos_arch_independent "")
-else()
-  set(auvlos_arch_independent ARCH_INDEPENDENT)
-endif()
+# The install holds static libraries (auvlos::c, and auvlos::sim when built), so it is
+# specific to its architecture.
+set(auvlos_arch_independent "")
 write_basic_package_version_file(
   "${PROJECT_BINARY_DIR}/auvlosConfigVersion.cmake"
   VERSION "${PROJECT_VERSION}"

@@ -4,6 +4,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 file(GLOB_RECURSE AUVLOS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER AUVLOS_SIM_SOURCES EXCLUDE REGEX "/capi/")  # the C API is auvlos::c (top level)
 if(NOT AUVLOS_SIM_SOURCES)
   # No simulator sources yet: an interface target keeps the name usable.
   add_library(auvlos_sim INTERFACE)

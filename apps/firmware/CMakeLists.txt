@@ -73,6 +73,13 @@ auvlos_fw_image(fw_example_${fw} example/main.cpp example/board_stub.cpp)
 auvlos_fw_image(fw_table_${fw} target_test/main.cpp)
 auvlos_fw_image(fw_fault_canary_${fw} target_test/fault_canary.cpp)
 auvlos_fw_image(fw_heap_canary_${fw} target_test/heap_canary.cpp)
+# The C example: the same loop written in C against the C API (auvlos::c, built for this
+# target with the firmware optimisation).
+target_compile_options(auvlos_c PRIVATE ${AUVLOS_FW_OPTIMIZATION})
+auvlos_fw_image(fw_example_c_${fw} example_c/main.c)
+target_link_libraries(fw_example_c_${fw} PRIVATE auvlos::c)
+set_target_properties(fw_example_c_${fw} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                      C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
 target_link_options(fw_heap_canary_${fw} PRIVATE --specs=nosys.specs)
 add_custom_target(fw_${fw} ALL DEPENDS fw_core_${fw} fw_header_check_${fw})
 
@@ -95,7 +102,7 @@ set(fw_qemu_args -DQEMU=${AUVLOS_FW_QEMU} -DMACHINE=${AUVLOS_FW_QEMU_MACHINE}
 set(fw_table_out ${CMAKE_CURRENT_BINARY_DIR}/table_${fw}.txt)
 set(p "fw_${fw}: ")
 
-foreach(image fw_example_${fw} fw_table_${fw})
+foreach(image fw_example_${fw} fw_example_c_${fw} fw_table_${fw})
   add_test(NAME "${p}${image} links no heap or C++ runtime symbols"
            COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_FILE:${image}>
                    -P ${fw_dir}/cmake/check_symbols.cmake)
@@ -110,6 +117,9 @@ set_tests_properties("${p}a fault ends the QEMU run with failure" PROPERTIES WIL
 
 add_test(NAME "${p}example image runs its interrupt-driven loop under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_example_${fw}>
+                 -P ${fw_dir}/cmake/run_qemu.cmake)
+add_test(NAME "${p}C example image runs its interrupt-driven loop under QEMU"
+         COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_example_c_${fw}>
                  -P ${fw_dir}/cmake/run_qemu.cmake)
 add_test(NAME "${p}table image runs under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_table_${fw}>

@@ -3,23 +3,25 @@
 # makes the figure smaller, raise it only with a reason in the commit message.
 # Set about 10 % above the figures measured at -O2 (README.md in this folder has the figures,
 # the goals and the commands). .data and .bss of the core are 0 by design: no global state.
+# The core object is the whole PathFollower tick, LQR heading design (DARE) and depth hold
+# included, since the images select the laws at run time through the parameters.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 9100)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 25300)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 256)
-set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 640)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 768)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 3200)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2400)
+set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 48)
+set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1000)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 640)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2500)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2050)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 9300)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 27200)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 448)
-set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 1152)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1408)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3500)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2700)
+set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
+set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 1900)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1152)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3000)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2400)

@@ -31,11 +31,11 @@ bool floatsAgree(float a, float b, const Tolerance& tol) {
 }  // namespace
 
 TEST_CASE("a formatted row parses back to the same values", "[firmware]") {
-  auvlos::firmware::GncOutput<float> out;
-  out.rudder_rad = -0.4F;
-  out.propeller_rpm = 1300.0F;
-  out.heading_cmd_rad = 3.1415925F;
-  out.segment = 2;
+  auvlos::PathFollowerOutput<float> out;
+  out.command.rudder_rad = -0.4F;
+  out.command.rpm = 1300.0F;
+  out.guidance.heading_rad = 3.1415925F;
+  out.guidance.segment = 2;
   out.status = auvlos::Status::kFinished;
   char storage[auvlos::firmware::kTableLineCapacity];
   LineBuffer line(storage, sizeof storage);

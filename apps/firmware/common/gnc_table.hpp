@@ -3,14 +3,14 @@
 ///
 /// The table is a sequence of navigation samples along the mission (starting before w_0,
 /// crossing every end plane, one non-finite sample, ending past the last waypoint), fed in
-/// order into one fresh GncLoop. Inputs are double literals cast to the build's scalar, so
+/// order into one fresh Follower. Inputs are double literals cast to the build's scalar, so
 /// host and target start from bit-identical values.
 #pragma once
 
 #include <cstddef>
 #include <limits>
 
-#include "common/gnc_loop.hpp"
+#include "common/gnc_config.hpp"
 
 namespace auvlos::firmware {
 
@@ -68,15 +68,15 @@ inline constexpr TableInput kTableInputs[] = {
 
 inline constexpr std::size_t kTableRows = sizeof(kTableInputs) / sizeof(kTableInputs[0]);
 
-/// The navigation sample of a table row in the build's scalar.
+/// The navigation state of a table row in the build's scalar.
 template <class T>
-NavSample<T> toNavSample(const TableInput& in) noexcept {
-  NavSample<T> nav;
+NavState<T> toNavState(const TableInput& in) noexcept {
+  NavState<T> nav;
   nav.pos_ned = Vec3<T>(static_cast<T>(in.north_m), static_cast<T>(in.east_m),
                         static_cast<T>(in.down_m));
   nav.roll_rad = static_cast<T>(in.roll_rad);
   nav.pitch_rad = static_cast<T>(in.pitch_rad);
-  nav.yaw_rad = static_cast<T>(in.yaw_rad);
+  nav.heading_rad = static_cast<T>(in.yaw_rad);
   nav.surge_mps = static_cast<T>(in.surge_mps);
   nav.pitch_rate_radps = static_cast<T>(in.pitch_rate_radps);
   nav.yaw_rate_radps = static_cast<T>(in.yaw_rate_radps);

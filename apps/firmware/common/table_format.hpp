@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "common/gnc_loop.hpp"
+#include "common/gnc_config.hpp"
 
 namespace auvlos::firmware {
 
@@ -93,15 +93,16 @@ void formatHeader(LineBuffer& line, std::size_t rows) noexcept {
 
 /// One row line of the table.
 template <class T>
-void formatRow(LineBuffer& line, std::size_t index, const GncOutput<T>& out) noexcept {
-  const T values[kTableColumnCount] = {out.rudder_rad,      out.stern_plane_rad,
-                                       out.propeller_rpm,   out.heading_cmd_rad,
-                                       out.pitch_cmd_rad,   out.cross_track_m,
-                                       out.vertical_track_m, out.lyapunov};
+void formatRow(LineBuffer& line, std::size_t index, const PathFollowerOutput<T>& out) noexcept {
+  const LosOutput<T>& g = out.guidance;
+  const ActuatorCommand<T>& c = out.command;
+  const T values[kTableColumnCount] = {c.rudder_rad,     c.stern_plane_rad,  c.rpm,
+                                       g.heading_rad,    g.pitch_rad,        g.cross_track_m,
+                                       g.vertical_track_m, g.lyapunov};
   line.put("row ");
   line.putUnsigned(index);
   line.put(' ');
-  line.putUnsigned(out.segment);
+  line.putUnsigned(g.segment);
   line.put(' ');
   line.putUnsigned(static_cast<std::uint64_t>(out.status));
   for (const T v : values) {

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "common/gnc_loop.hpp"
+#include "common/gnc_config.hpp"
 
 namespace board {
 
@@ -17,7 +17,7 @@ inline constexpr std::uint32_t kControlRateHz = 10;
 inline constexpr std::uint32_t kCoreClockHz = 25000000;
 
 /// Latest navigation solution. @return false when none is available this tick
-bool readNavigation(auvlos::firmware::NavSample<Scalar>& nav) noexcept;
+bool readNavigation(auvlos::NavState<Scalar>& nav) noexcept;
 /// Drive rudder, stern plane and propeller.
 void writeActuators(Scalar rudder_rad, Scalar stern_plane_rad, Scalar propeller_rpm) noexcept;
 /// Report a guidance status other than ok (telemetry, mission manager).

@@ -11,11 +11,11 @@ constexpr std::uint32_t kStubTicks = 50;  // 5 s of control at 10 Hz
 std::uint32_t g_stub_ticks = 0;           // navigation samples served
 }  // namespace
 
-bool readNavigation(auvlos::firmware::NavSample<Scalar>& nav) noexcept {
+bool readNavigation(auvlos::NavState<Scalar>& nav) noexcept {
   if (++g_stub_ticks > kStubTicks) {
     auvlos_fw_semihost_exit(1);
   }
-  nav = auvlos::firmware::NavSample<Scalar>{};
+  nav = auvlos::NavState<Scalar>{};
   nav.pos_ned = auvlos::Vec3<Scalar>(Scalar(0), Scalar(1), Scalar(5));
   nav.surge_mps = Scalar(1.2);
   return true;

@@ -2,8 +2,9 @@
 //
 //  - SysTick interrupts at kControlRateHz and only raises a flag; the loop runs in thread
 //    mode, so a slow tick can never nest and an overrun is counted, not hidden.
-//  - Each tick: read navigation, one GncLoop::tick (waypoint switching, LOS, sliding-mode
-//    heading and pitch control, speed control), write the saturated actuator commands.
+//  - Each tick: read navigation, one PathFollower::update of the core (waypoint switching,
+//    LOS, sliding-mode heading and pitch control, speed control), write the saturated
+//    actuator commands. The tick is the core's; this file is only the loop around it.
 //  - Between ticks the core sleeps (WFI).
 //  - On a fault the actuators go neutral and the board resets.
 // No stdio, no heap, no exceptions: the image's symbol check proves it in CI.
@@ -26,7 +27,7 @@ volatile std::uint32_t& reg(std::uintptr_t address) noexcept {
 
 volatile bool g_tick_due = false;       // set by SysTick, cleared by the loop
 volatile std::uint32_t g_overruns = 0;  // ticks raised while the previous one was pending
-auvlos::firmware::GncLoop<board::Scalar> g_loop;     // static storage, not on the stack
+auvlos::firmware::Follower<board::Scalar> g_loop;    // static storage, not on the stack
 auvlos::firmware::Mission<board::Scalar> g_mission;  // waypoints of the mission
 
 void startControlClock() noexcept {
@@ -56,13 +57,13 @@ int main() {
   using board::Scalar;
 
   if (makeDemoMission(g_mission) != auvlos::Status::kOk ||
-      g_loop.setParams(GncParams<Scalar>{}) != auvlos::Status::kOk ||
-      g_loop.setMission(g_mission) != auvlos::Status::kOk) {
+      g_loop.setParams(firmwareParams<Scalar>()) != auvlos::Status::kOk ||
+      g_loop.setPath(g_mission) != auvlos::Status::kOk) {
     auvlos_fw_fault();
   }
 
   startControlClock();
-  NavSample<Scalar> nav;
+  auvlos::NavState<Scalar> nav;
   for (;;) {
     while (!g_tick_due) {
       __asm__ volatile("wfi");
@@ -72,8 +73,8 @@ int main() {
       board::reportStatus(auvlos::Status::kNonFiniteInput, g_overruns);
       continue;  // keep the last command on the actuators
     }
-    const GncOutput<Scalar> out = g_loop.tick(nav);
-    board::writeActuators(out.rudder_rad, out.stern_plane_rad, out.propeller_rpm);
+    const auvlos::PathFollowerOutput<Scalar> out = g_loop.update(nav, kControlPeriodS<Scalar>);
+    board::writeActuators(out.command.rudder_rad, out.command.stern_plane_rad, out.command.rpm);
     if (out.status != auvlos::Status::kOk) {
       board::reportStatus(out.status, g_overruns);
     }

@@ -24,11 +24,11 @@ template <class T>
 std::vector<std::string> hostTable() {
   std::vector<std::string> lines;
   char storage[kTableLineCapacity];
-  static GncLoop<T> loop;      // static: zero-initialised storage, as on the target
+  static Follower<T> loop;     // static: zero-initialised storage, as on the target
   static Mission<T> mission;
   if (makeDemoMission(mission) != auvlos::Status::kOk ||
-      loop.setParams(GncParams<T>{}) != auvlos::Status::kOk ||
-      loop.setMission(mission) != auvlos::Status::kOk) {
+      loop.setParams(firmwareParams<T>()) != auvlos::Status::kOk ||
+      loop.setPath(mission) != auvlos::Status::kOk) {
     throw std::runtime_error("demo mission rejected");
   }
   LineBuffer header(storage, sizeof storage);
@@ -36,7 +36,7 @@ std::vector<std::string> hostTable() {
   lines.emplace_back(header.c_str());
   for (std::size_t i = 0; i < kTableRows; ++i) {
     LineBuffer line(storage, sizeof storage);
-    formatRow(line, i, loop.tick(toNavSample<T>(kTableInputs[i])));
+    formatRow(line, i, loop.update(toNavState<T>(kTableInputs[i]), kControlPeriodS<T>));
     lines.emplace_back(line.c_str());
   }
   return lines;

@@ -1,5 +1,5 @@
 // Semihosting test image: runs the comparison table through the firmware tick on the target
-// and prints it (table_format.hpp), then the figures measured on the way:
+// (the core PathFollower, common/gnc_config.hpp) and prints it (table_format.hpp), then the figures measured on the way:
 //  - instructions per tick under `qemu-system-arm -icount shift=0`: SysTick clocked from
 //    the 25 MHz board clock (CLKSOURCE = 1) advances once per 40 instructions; each row's
 //    tick runs kRepeats times from the same state, minus the same loop around an empty call;
@@ -18,9 +18,10 @@ extern "C" std::uint32_t __stack_bottom__;
 namespace {
 
 using Scalar = AUVLOS_FW_SCALAR;
-using Loop = auvlos::firmware::GncLoop<Scalar>;
-using Output = auvlos::firmware::GncOutput<Scalar>;
-using Nav = auvlos::firmware::NavSample<Scalar>;
+using Loop = auvlos::firmware::Follower<Scalar>;
+using Output = auvlos::PathFollowerOutput<Scalar>;
+using Nav = auvlos::NavState<Scalar>;
+constexpr Scalar kPeriodS = auvlos::firmware::kControlPeriodS<Scalar>;
 
 constexpr std::uintptr_t kSysTickCsr = 0xE000E010u;  // control and status
 constexpr std::uintptr_t kSysTickRvr = 0xE000E014u;  // reload value
@@ -66,7 +67,7 @@ void printFigure(const char* name, std::uint32_t value) noexcept {
 }
 
 __attribute__((noinline)) Output runTick(Loop& loop, const Nav& nav) noexcept {
-  return loop.tick(nav);
+  return loop.update(nav, kPeriodS);
 }
 
 __attribute__((noinline)) Output runEmpty(Loop& loop, const Nav& nav) noexcept {
@@ -133,8 +134,8 @@ int main() {
 
   Loop& loop = g_loop;
   if (makeDemoMission(g_mission) != auvlos::Status::kOk ||
-      loop.setParams(GncParams<Scalar>{}) != auvlos::Status::kOk ||
-      loop.setMission(g_mission) != auvlos::Status::kOk) {
+      loop.setParams(firmwareParams<Scalar>()) != auvlos::Status::kOk ||
+      loop.setPath(g_mission) != auvlos::Status::kOk) {
     print("error: demo mission rejected\n");
     return 1;
   }
@@ -148,7 +149,7 @@ int main() {
   std::uint32_t sum_instructions = 0;
   std::uint32_t max_stack = 0;
   for (std::size_t i = 0; i < kTableRows; ++i) {
-    const Nav nav = toNavSample<Scalar>(kTableInputs[i]);
+    const Nav nav = toNavState<Scalar>(kTableInputs[i]);
     const std::uint32_t instructions = tickInstructions(loop, nav);
     std::uint32_t stack = 0;
     const Output out = tickWithStackDepth(loop, nav, stack);

@@ -77,28 +77,8 @@ class PathFollower {
   /// @return commands and diagnostics; on bad input (non-finite navigation, dt <= 0) or before
   ///         setParams/setPath, the previous output with the failing status, nothing advanced
   PathFollowerOutput<T> update(const NavState<T>& nav, T dt_s) noexcept {
-    if (!isFinite(nav) || !isFinite(dt_s)) {
-      return held(Status::kNonFiniteInput);
-    }
-    if (!(dt_s > T(0))) {
-      return held(Status::kInvalidParameter);
-    }
-    if (!los_.hasPath()) {
-      return held(Status::kNotInitialized);
-    }
-    PathFollowerOutput<T> out;
-    out.guidance = los_.update(nav.pos_ned, dt_s);
-    if (!isValid(out.guidance.status)) {
-      return held(out.guidance.status);
-    }
-    out.reference.heading_rad = out.guidance.heading_rad;
-    out.reference.pitch_rad = out.guidance.pitch_rad;
-    out.reference.speed_mps = out.guidance.speed_mps;
-    out.reference.depth_m = legDepth(out.guidance.segment, out.guidance.along_track_fraction);
-    out.command = control_.update(out.reference, nav, dt_s);
-    out.status = isValid(out.command.status) ? out.guidance.status : out.command.status;
-    last_ = out;
-    return out;
+    const Status s = advance(nav, dt_s);
+    return s == Status::kOk ? last_ : held(s);
   }
 
   [[nodiscard]] const LosGuidance<T, N>& guidance() const noexcept { return los_; }
@@ -112,6 +92,36 @@ class PathFollower {
     const T z0 = path.position(k).z();
     const T z1 = path.position(k + 1).z();
     return z0 + clamp(fraction, T(0), T(1)) * (z1 - z0);
+  }
+
+  /// One tick written into last_ (the output is built in place: no zero-filled temporary and
+  /// no second copy per tick).
+  /// @return kOk when last_ holds this tick's output, else why nothing advanced
+  Status advance(const NavState<T>& nav, T dt_s) noexcept {
+    if (!isFinite(nav) || !isFinite(dt_s)) {
+      return Status::kNonFiniteInput;
+    }
+    if (!(dt_s > T(0))) {
+      return Status::kInvalidParameter;
+    }
+    if (!los_.hasPath()) {
+      return Status::kNotInitialized;
+    }
+    const LosOutput<T> guidance = los_.update(nav.pos_ned, dt_s);
+    if (!isValid(guidance.status)) {
+      return guidance.status;
+    }
+    AttitudeReference<T> reference;
+    reference.heading_rad = guidance.heading_rad;
+    reference.pitch_rad = guidance.pitch_rad;
+    reference.speed_mps = guidance.speed_mps;
+    reference.depth_m = legDepth(guidance.segment, guidance.along_track_fraction);
+    const ActuatorCommand<T> command = control_.update(reference, nav, dt_s);
+    last_.guidance = guidance;
+    last_.reference = reference;
+    last_.command = command;
+    last_.status = isValid(command.status) ? guidance.status : command.status;
+    return Status::kOk;
   }
 
   PathFollowerOutput<T> held(Status status) const noexcept {

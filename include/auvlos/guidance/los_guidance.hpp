@@ -125,6 +125,7 @@ class LosGuidance {
   /// Back to segment 0 with zero law states, timers and history; keeps params and path.
   void reset() noexcept {
     segment_ = 0;
+    leg_ = has_path_ ? legOf(0) : Leg{};
     finished_ = false;
     horizontal_ = LosAxisState<T>{};
     vertical_ = LosAxisState<T>{};
@@ -151,18 +152,20 @@ class LosGuidance {
 
     std::size_t segment = segment_;
     bool finished = finished_;
-    Leg leg = legOf(segment);
-    PathErrors<T> err = pathErrors(pos_ned, leg.start_ned, leg.angles);
-    T fraction = alongTrackFraction(pos_ned, leg.start_ned, leg.end_ned);
+    const Leg* leg = &leg_;  // the cached leg, or next_leg after a switch
+    Leg next_leg;
+    PathErrors<T> err = pathErrors(pos_ned, leg->start_ned, leg->ned_R_path);
+    T fraction = alongTrackFraction(pos_ned, leg->start_ned, leg->delta_ned, leg->squared_length_m2);
     bool switched = false;
-    if (!finished && shouldSwitch(params_.switch_rule, fraction, err.along_track_m, leg.length_m,
-                                  pos_ned, leg.end_ned, params_.switch_radius_m)) {
+    if (!finished && shouldSwitch(params_.switch_rule, fraction, err.along_track_m, leg->length_m,
+                                  pos_ned, leg->end_ned, params_.switch_radius_m)) {
       switched = true;
       if (segment + 2 < path_.size()) {
         ++segment;
-        leg = legOf(segment);
-        err = pathErrors(pos_ned, leg.start_ned, leg.angles);
-        fraction = alongTrackFraction(pos_ned, leg.start_ned, leg.end_ned);
+        next_leg = legOf(segment);
+        leg = &next_leg;
+        err = pathErrors(pos_ned, leg->start_ned, leg->ned_R_path);
+        fraction = alongTrackFraction(pos_ned, leg->start_ned, leg->delta_ned, leg->squared_length_m2);
       } else {
         finished = true;
       }
@@ -172,10 +175,10 @@ class LosGuidance {
         verticalLookahead(params_.vertical_mode, err.cross_track_m, params_.lookahead_v_m);
     LosOutput<T> out;
     out.heading_rad = headingCommand(
-        leg.angles.azimuth_rad,
+        leg->angles.azimuth_rad,
         axisCorrection(params_.horizontal, horizontal_, err.cross_track_m, params_.lookahead_h_m));
     out.pitch_rad = pitchCommand(
-        leg.angles.elevation_rad,
+        leg->angles.elevation_rad,
         axisCorrection(params_.vertical, vertical_, err.vertical_track_m, lookahead_v),
         params_.max_pitch_rad);
     const LosAxisState<T> horizontal_next =
@@ -197,8 +200,8 @@ class LosGuidance {
 
     out.speed_mps = path_.speedOr(segment + 1, params_.default_speed_mps);
     out.segment = segment;
-    out.path_azimuth_rad = leg.angles.azimuth_rad;
-    out.path_elevation_rad = leg.angles.elevation_rad;
+    out.path_azimuth_rad = leg->angles.azimuth_rad;
+    out.path_elevation_rad = leg->angles.elevation_rad;
     out.along_track_m = err.along_track_m;
     out.cross_track_m = err.cross_track_m;
     out.vertical_track_m = err.vertical_track_m;
@@ -216,6 +219,9 @@ class LosGuidance {
     if (!isOutputFinite(out) || !allFinite(horizontal_next.integral_s, horizontal_next.crab_rad,
                                            vertical_next.integral_s, vertical_next.crab_rad)) {
       return held(Status::kNonFiniteInput);  // finite but extreme input overflowed
+    }
+    if (leg != &leg_) {
+      leg_ = next_leg;
     }
     segment_ = segment;
     finished_ = finished;
@@ -263,27 +269,34 @@ class LosGuidance {
   }
 
  private:
+  /// Constants of one leg, computed once when it becomes active (setPath, reset, a switch)
+  /// instead of every tick (the angles cost two atan2, the rotation two sqrt).
   struct Leg {
     Vec3<T> start_ned{Vec3<T>::Zero()};  ///< w_k [m]
     Vec3<T> end_ned{Vec3<T>::Zero()};    ///< w_{k+1} [m]
+    Vec3<T> delta_ned{Vec3<T>::Zero()};  ///< w_{k+1} - w_k [m]
     PathAngles<T> angles{};              ///< pi_h, pi_v [rad]
+    Mat3<T> ned_R_path{Mat3<T>::Identity()};  ///< Rz(pi_h) Ry(pi_v) [1]
     T length_m{T(0)};                    ///< L_k [m]
+    T squared_length_m2{T(0)};           ///< L_k^2 [m^2]
   };
 
   Leg legOf(std::size_t k) const noexcept {
     Leg leg;
     leg.start_ned = path_.position(k);
     leg.end_ned = path_.position(k + 1);
-    const Vec3<T> delta = leg.end_ned - leg.start_ned;
-    leg.angles = pathAngles(delta);
-    leg.length_m = delta.norm();
+    leg.delta_ned = leg.end_ned - leg.start_ned;
+    leg.angles = pathAngles(leg.delta_ned);
+    leg.ned_R_path = nedRotationPath(leg.delta_ned);  // from the direction: no sin/cos
+    leg.length_m = leg.delta_ned.norm();
+    leg.squared_length_m2 = leg.delta_ned.squaredNorm();
     return leg;
   }
 
   LosOutput<T> initialOutput() const noexcept {
     LosOutput<T> out;
     if (has_path_) {
-      const Leg leg = legOf(0);
+      const Leg& leg = leg_;
       out.heading_rad = ssa(leg.angles.azimuth_rad);
       out.pitch_rad = saturate(leg.angles.elevation_rad, params_.max_pitch_rad);
       out.speed_mps = path_.speedOr(1, params_.default_speed_mps);
@@ -325,6 +338,7 @@ class LosGuidance {
   WaypointPath<T, N> path_{};            ///< copied path
   bool has_path_{false};                 ///< a followable path has been set
   std::size_t segment_{0};               ///< active leg k
+  Leg leg_{};                            ///< constants of leg k (valid with has_path_)
   bool finished_{false};                 ///< last waypoint reached
   LosAxisState<T> horizontal_{};         ///< heading-law state (y_int [s], beta_hat [rad])
   LosAxisState<T> vertical_{};           ///< pitch-law state (z_int [s], alpha_hat [rad])

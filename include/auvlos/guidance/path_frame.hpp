@@ -59,25 +59,62 @@ Mat3<T> nedRotationPath(const PathAngles<T>& angles) noexcept {
   return rotZ(angles.azimuth_rad) * rotY(angles.elevation_rad);
 }
 
+/// The same rotation from the segment direction, without trigonometry: with h = |(dx, dy)|
+/// and L = |delta|, cos pi_h = dx / h, sin pi_h = dy / h, cos pi_v = h / L, sin pi_v = -dz / L
+/// (a vertical segment, h = 0, takes pi_h = 0 as `pathAngles` does).
+/// Precondition: |delta| > 0.
+template <class T>
+Mat3<T> nedRotationPath(const Vec3<T>& delta_ned) noexcept {
+  using std::sqrt;
+  const T horizontal = sqrt(delta_ned.x() * delta_ned.x() + delta_ned.y() * delta_ned.y());
+  const T length = sqrt(horizontal * horizontal + delta_ned.z() * delta_ned.z());
+  const T cos_h = horizontal > T(0) ? delta_ned.x() / horizontal : T(1);
+  const T sin_h = horizontal > T(0) ? delta_ned.y() / horizontal : T(0);
+  const T cos_v = horizontal / length;
+  const T sin_v = -delta_ned.z() / length;
+  Mat3<T> r;
+  r << cos_h * cos_v, -sin_h, cos_h * sin_v,  //
+      sin_h * cos_v, cos_h, sin_h * sin_v,    //
+      -sin_v, T(0), cos_v;
+  return r;
+}
+
 /// Path-frame errors eps = ned_R_path^T (p - w_k).
 /// @param pos_ned vehicle position in NED [m]
 /// @param start_ned segment start w_k in NED [m]
-/// @param angles the segment's PathAngles
+/// @param ned_R_path the segment's rotation, `nedRotationPath` of its PathAngles
 template <class T>
 PathErrors<T> pathErrors(const Vec3<T>& pos_ned, const Vec3<T>& start_ned,
-                         const PathAngles<T>& angles) noexcept {
-  const Vec3<T> eps = nedRotationPath(angles).transpose() * (pos_ned - start_ned);
+                         const Mat3<T>& ned_R_path) noexcept {
+  const Vec3<T> eps = ned_R_path.transpose() * (pos_ned - start_ned);
   return PathErrors<T>{eps.x(), eps.y(), eps.z()};
 }
 
+/// Path-frame errors from the segment's angles (builds ned_R_path; guidance caches it per leg
+/// and calls the overload above).
+template <class T>
+PathErrors<T> pathErrors(const Vec3<T>& pos_ned, const Vec3<T>& start_ned,
+                         const PathAngles<T>& angles) noexcept {
+  return pathErrors(pos_ned, start_ned, nedRotationPath(angles));
+}
+
 /// Along-track fraction p* = (p - w_k)^T delta / |delta|^2: 0 at w_k, 1 at the end plane.
+/// @param delta_ned w_{k+1} - w_k [m]; @param squared_length_m2 |delta|^2 [m^2]
 /// Precondition: |delta| > 0 (the guidance rejects degenerate segments before calling this).
 /// @note seed Algorithm 1 step 6, corrected: divided by |delta|^2, not |delta|.
+template <class T>
+T alongTrackFraction(const Vec3<T>& pos_ned, const Vec3<T>& start_ned, const Vec3<T>& delta_ned,
+                     T squared_length_m2) noexcept {
+  return (pos_ned - start_ned).dot(delta_ned) / squared_length_m2;
+}
+
+/// Along-track fraction from the segment's end points (see the overload above, whose delta
+/// and |delta|^2 guidance caches per leg).
 template <class T>
 T alongTrackFraction(const Vec3<T>& pos_ned, const Vec3<T>& start_ned,
                      const Vec3<T>& end_ned) noexcept {
   const Vec3<T> delta = end_ned - start_ned;
-  return (pos_ned - start_ned).dot(delta) / delta.squaredNorm();
+  return alongTrackFraction(pos_ned, start_ned, delta, delta.squaredNorm());
 }
 
 }  // namespace auvlos

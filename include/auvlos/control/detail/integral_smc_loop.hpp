@@ -73,7 +73,9 @@ class IntegralSmcLoop {
     integral_rad_s_ = integrateWithAntiWindup(integral_rad_s_, e, dt_s, u_raw, limit_rad_, -sensitivity,
                                               limit_rad_ / sensitivity);
 
-    IntegralSmcStep<T> out;
+    // Written in place: last_ is what a later bad input holds, and building a local copy
+    // first costs a zero-fill and a copy per tick on firmware.
+    IntegralSmcStep<T>& out = last_;
     out.command = saturate(u_raw, limit_rad_);
     out.unsaturated_command = u_raw;
     out.saturated = u_raw > limit_rad_ || u_raw < -limit_rad_;
@@ -82,7 +84,6 @@ class IntegralSmcLoop {
     out.error_integral_rad_s = integral_rad_s_;
     out.reference = ref;
     out.status = Status::kOk;
-    last_ = out;
     return out;
   }
 

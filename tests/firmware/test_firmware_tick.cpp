@@ -1,4 +1,5 @@
-// The firmware guidance-and-control tick against hand-worked geometry of the demo mission
+// The firmware images' guidance-and-control tick (the core PathFollower with the firmware
+// parameters, common/gnc_config.hpp) against hand-worked geometry of the demo mission
 // (w0 = (0,0,5), w1 = (40,0,5), w2 = (40,40,10), w3 = (0,40,10); look-ahead 8 m on both
 // axes, pitch commands within 0.35 rad).
 #include <catch2/catch.hpp>
@@ -14,18 +15,36 @@ using Catch::Matchers::WithinAbs;
 namespace {
 
 template <class T>
-GncLoop<T> demoLoop() {
+Follower<T> demoLoop() {
   static Mission<T> mission;  // static: the test is about the loop, not stack usage
   REQUIRE(makeDemoMission(mission) == auvlos::Status::kOk);
-  GncLoop<T> loop;
-  REQUIRE(loop.setParams(GncParams<T>{}) == auvlos::Status::kOk);
-  REQUIRE(loop.setMission(mission) == auvlos::Status::kOk);
+  Follower<T> loop;
+  REQUIRE(loop.setParams(firmwareParams<T>()) == auvlos::Status::kOk);
+  REQUIRE(loop.setPath(mission) == auvlos::Status::kOk);
   return loop;
 }
 
+/// One tick at the firmware period, flattened for the checks below.
 template <class T>
-NavSample<T> at(T north, T east, T down) {
-  NavSample<T> nav;
+struct Tick {
+  T rudder_rad, stern_plane_rad, propeller_rpm, heading_cmd_rad, pitch_cmd_rad;
+  T cross_track_m, vertical_track_m, lyapunov;
+  std::size_t segment;
+  auvlos::Status status;
+};
+
+template <class T>
+Tick<T> tick(Follower<T>& loop, const auvlos::NavState<T>& nav) {
+  const auvlos::PathFollowerOutput<T> o = loop.update(nav, kControlPeriodS<T>);
+  return Tick<T>{o.command.rudder_rad,       o.command.stern_plane_rad, o.command.rpm,
+                 o.guidance.heading_rad,     o.guidance.pitch_rad,      o.guidance.cross_track_m,
+                 o.guidance.vertical_track_m, o.guidance.lyapunov,      o.guidance.segment,
+                 o.status};
+}
+
+template <class T>
+auvlos::NavState<T> at(T north, T east, T down) {
+  auvlos::NavState<T> nav;
   nav.pos_ned = auvlos::Vec3<T>(north, east, down);
   nav.surge_mps = T(1.3);
   return nav;
@@ -36,10 +55,10 @@ NavSample<T> at(T north, T east, T down) {
 TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[firmware]", float,
                    double) {
   using T = TestType;
-  GncLoop<T> loop = demoLoop<T>();
+  Follower<T> loop = demoLoop<T>();
   const double tol = 1e-5;
 
-  const GncOutput<T> on_path = loop.tick(at(T(10), T(0), T(5)));
+  const Tick<T> on_path = tick(loop, at(T(10), T(0), T(5)));
   CHECK(on_path.status == auvlos::Status::kOk);
   CHECK(on_path.segment == 0);
   CHECK_THAT(static_cast<double>(on_path.cross_track_m), WithinAbs(0.0, tol));
@@ -47,22 +66,22 @@ TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[fi
   CHECK_THAT(static_cast<double>(on_path.pitch_cmd_rad), WithinAbs(0.0, tol));
 
   // 8 m to starboard with an 8 m look-ahead: steer 45 degrees to port.
-  const GncOutput<T> starboard = loop.tick(at(T(10), T(8), T(5)));
+  const Tick<T> starboard = tick(loop, at(T(10), T(8), T(5)));
   CHECK_THAT(static_cast<double>(starboard.cross_track_m), WithinAbs(8.0, tol));
   CHECK_THAT(static_cast<double>(starboard.heading_cmd_rad), WithinAbs(-std::atan(1.0), tol));
   CHECK_THAT(static_cast<double>(starboard.lyapunov), WithinAbs(32.0, 1e-4));
 
   // 8 m below the path: nose up by atan(1), limited to the 0.35 rad pitch command.
-  const GncOutput<T> below = loop.tick(at(T(10), T(0), T(13)));
+  const Tick<T> below = tick(loop, at(T(10), T(0), T(13)));
   CHECK_THAT(static_cast<double>(below.vertical_track_m), WithinAbs(8.0, tol));
   CHECK_THAT(static_cast<double>(below.pitch_cmd_rad), WithinAbs(0.35, tol));
 }
 
 TEMPLATE_TEST_CASE("a non-finite sample holds the last command", "[firmware]", float, double) {
   using T = TestType;
-  GncLoop<T> loop = demoLoop<T>();
-  const GncOutput<T> good = loop.tick(at(T(12), T(3), T(6)));
-  const GncOutput<T> bad = loop.tick(at(std::numeric_limits<T>::quiet_NaN(), T(3), T(6)));
+  Follower<T> loop = demoLoop<T>();
+  const Tick<T> good = tick(loop, at(T(12), T(3), T(6)));
+  const Tick<T> bad = tick(loop, at(std::numeric_limits<T>::quiet_NaN(), T(3), T(6)));
   CHECK(bad.status == auvlos::Status::kNonFiniteInput);
   CHECK(bad.rudder_rad == good.rudder_rad);
   CHECK(bad.stern_plane_rad == good.stern_plane_rad);
@@ -73,11 +92,11 @@ TEMPLATE_TEST_CASE("a non-finite sample holds the last command", "[firmware]", f
 TEMPLATE_TEST_CASE("crossing end planes switches one segment per tick then finishes",
                    "[firmware]", float, double) {
   using T = TestType;
-  GncLoop<T> loop = demoLoop<T>();
+  Follower<T> loop = demoLoop<T>();
   // Past w1 and even past the end plane of leg 1 -> 2: still only one switch.
-  CHECK(loop.tick(at(T(41), T(41), T(10))).segment == 1);
-  CHECK(loop.tick(at(T(41), T(41), T(10))).segment == 2);
-  const GncOutput<T> last = loop.tick(at(T(-1), T(40), T(10)));
+  CHECK(tick(loop, at(T(41), T(41), T(10))).segment == 1);
+  CHECK(tick(loop, at(T(41), T(41), T(10))).segment == 2);
+  const Tick<T> last = tick(loop, at(T(-1), T(40), T(10)));
   CHECK(last.segment == 2);
   CHECK(last.status == auvlos::Status::kFinished);
   // The last leg heads west.
@@ -87,14 +106,14 @@ TEMPLATE_TEST_CASE("crossing end planes switches one segment per tick then finis
 TEMPLATE_TEST_CASE("every table row gives commands within the actuator limits", "[firmware]",
                    float, double) {
   using T = TestType;
-  GncLoop<T> loop = demoLoop<T>();
-  const GncParams<T> limits{};
+  Follower<T> loop = demoLoop<T>();
+  const auvlos::PathFollowerParams<T> limits = firmwareParams<T>();
   for (const TableInput& row : kTableInputs) {
-    const GncOutput<T> out = loop.tick(toNavSample<T>(row));
-    CHECK(std::fabs(out.rudder_rad) <= limits.heading.rudder_limit_rad);
-    CHECK(std::fabs(out.stern_plane_rad) <= limits.pitch.stern_plane_limit_rad);
-    CHECK(std::fabs(out.propeller_rpm) <= limits.speed.rpm_limit);
-    CHECK(std::fabs(out.pitch_cmd_rad) <= limits.los.max_pitch_rad);
+    const Tick<T> out = tick(loop, toNavState<T>(row));
+    CHECK(std::fabs(out.rudder_rad) <= limits.control.heading_smc.rudder_limit_rad);
+    CHECK(std::fabs(out.stern_plane_rad) <= limits.control.pitch.stern_plane_limit_rad);
+    CHECK(std::fabs(out.propeller_rpm) <= limits.control.speed.rpm_limit);
+    CHECK(std::fabs(out.pitch_cmd_rad) <= limits.guidance.max_pitch_rad);
     CHECK(std::isfinite(out.heading_cmd_rad));
   }
 }
