@@ -30,14 +30,7 @@ ReplayPath replayPath(const Scenario& s) {
     throw std::invalid_argument(std::string("replay needs a 'waypoints:' scenario (this one has a ") +
                                 toString(s.path_source) + ")");
   }
-  if (s.waypoints.size() > kSimMaxWaypoints) {
-    throw std::invalid_argument("waypoints: at most " + std::to_string(kSimMaxWaypoints));
-  }
-  ReplayPath path;
-  for (const auto& wp : s.waypoints) {
-    require(wp.speed_mps > 0.0 ? path.add(wp.pos_ned_m, wp.speed_mps) : path.add(wp.pos_ned_m), "waypoints");
-  }
-  return path;
+  return waypointPath(s);
 }
 
 Replayer::Replayer(const Scenario& s)

@@ -3,6 +3,8 @@
 #include "auvlos/sim/scenario/core_params.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "auvlos/control/reference_model.hpp"
 
@@ -234,6 +236,20 @@ std::optional<CoreParamError> checkCoreParams(const Scenario& s) {
     }
   }
   return std::nullopt;
+}
+
+SimPath waypointPath(const Scenario& s) {
+  if (s.waypoints.size() > kSimMaxWaypoints) {
+    throw std::invalid_argument("waypoints: at most " + std::to_string(kSimMaxWaypoints));
+  }
+  SimPath path;
+  for (const auto& wp : s.waypoints) {
+    const Status st = wp.speed_mps > 0.0 ? path.add(wp.pos_ned_m, wp.speed_mps) : path.add(wp.pos_ned_m);
+    if (st != Status::kOk) {
+      throw std::invalid_argument(std::string("waypoints: ") + toString(st));
+    }
+  }
+  return path;
 }
 
 }  // namespace auvlos::sim

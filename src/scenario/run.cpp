@@ -33,7 +33,7 @@ int exitCode(MissionStatus s) noexcept { return s == MissionStatus::kCompleted ?
 
 namespace {
 
-using Path = WaypointPath<double, kSimMaxWaypoints>;
+using Path = SimPath;
 using Follower = PathFollower<double, kSimMaxWaypoints>;
 
 void require(Status s, const char* what) {
@@ -59,17 +59,6 @@ MissionStatus planPathFor(const Scenario& s, Path& path) {
     return MissionStatus::kLocalMinimum;
   }
   return r.status == Status::kOk ? MissionStatus::kCompleted : MissionStatus::kPlannerFailed;
-}
-
-Path waypointPath(const Scenario& s) {
-  if (s.waypoints.size() > kSimMaxWaypoints) {
-    throw std::invalid_argument("waypoints: at most " + std::to_string(kSimMaxWaypoints));
-  }
-  Path path;
-  for (const auto& wp : s.waypoints) {
-    require(wp.speed_mps > 0.0 ? path.add(wp.pos_ned_m, wp.speed_mps) : path.add(wp.pos_ned_m), "waypoints");
-  }
-  return path;
 }
 
 /// What one guidance-and-control tick produced, whichever reference the scenario uses.

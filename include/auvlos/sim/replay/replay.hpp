@@ -32,7 +32,7 @@
 
 namespace auvlos::sim {
 
-using ReplayPath = WaypointPath<double, kSimMaxWaypoints>;
+using ReplayPath = SimPath;
 
 /// The waypoint path of a `waypoints:` scenario, as the simulator builds it.
 /// @throws std::invalid_argument for another path source, too many or rejected waypoints

@@ -36,6 +36,13 @@ OrbitFieldParams<double> orbitFieldParams(const Scenario& s);
 PotentialFieldParams<double> potentialFieldParams(const Scenario& s);
 FieldPlannerParams<double> plannerParams(const Scenario& s);
 
+/// The guidance path of the simulator.
+using SimPath = WaypointPath<double, kSimMaxWaypoints>;
+/// The `waypoints:` list as a guidance path (per-waypoint speeds kept).
+/// @throws std::invalid_argument naming the problem (more than kSimMaxWaypoints, or a
+///         waypoint the path refuses); the loader has rejected both before a run starts
+SimPath waypointPath(const Scenario& s);
+
 /// A value the core refused: the scenario key to blame and why.
 struct CoreParamError {
   std::string key;   ///< full dotted key (or section) of the scenario
