@@ -196,7 +196,8 @@ auvlos_status_t auvlos_init_checked(auvlos_state_t* state, size_t state_size, si
   if (state == nullptr || state_size != sizeof(auvlos_state_t) || real_size != sizeof(Real)) {
     return AUVLOS_INVALID_PARAMETER;
   }
-  CState* self = ::new (static_cast<void*>(state->bytes)) CState{};
+  void* const storage = state->bytes;
+  CState* self = new (storage) CState();
   return toC(self->follower.setParams(Params{}));
 }
 
