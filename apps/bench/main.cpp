@@ -237,7 +237,9 @@ void BM_PotentialField(benchmark::State& state) {
   bool ok = field.setParams(auvlos::PotentialFieldParams<T>{}) == auvlos::Status::kOk &&
             field.setGoal(kThreeWp[3].cast<T>()) == auvlos::Status::kOk;
   for (std::size_t k = 0; k < kFieldPoints; ++k) {  // a 4 x 4 grid of 5 m spheres beside the path
-    const Vec3<T> c(T(60) + T(120) * T(k % 4), T(-40) + T(80) * T(k / 4), T(10));
+    const std::size_t column = k % 4;
+    const std::size_t row = k / 4;
+    const Vec3<T> c(T(60) + T(120) * T(column), T(-40) + T(80) * T(row), T(10));
     ok = ok && field.addObstacle(c, T(5)) == auvlos::Status::kOk;
   }
   if (!ok) {

@@ -490,6 +490,7 @@ std::pair<CampaignManifest, std::vector<KpiRow>> mergeShards(const std::vector<s
     throw CampaignError("merge: no shard folders given");
   }
   std::vector<CampaignManifest> manifests;
+  manifests.reserve(dirs.size());
   for (const std::string& d : dirs) {
     manifests.push_back(readManifest(d + "/campaign.json"));
   }

@@ -330,38 +330,38 @@ Scenario& defaults() {
   return d;
 }
 
-Entry number(std::string key, std::string unit, Range range, Ref<double> ref, std::string meaning) {
-  KeyDoc doc{key, "number", std::move(unit), formatNumber(ref(defaults())), range.text(), std::move(meaning)};
+Entry number(std::string key, std::string unit, Range range, const Ref<double>& ref, std::string meaning) {
+  KeyDoc doc{std::move(key), "number", std::move(unit), formatNumber(ref(defaults())), range.text(), std::move(meaning)};
   return {doc, false, [range, ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseNumber(n, k, c, range);
           }};
 }
 
 /// A `*_deg` key stored in radians.
-Entry degrees(std::string key, Range range_deg, Ref<double> ref_rad, std::string meaning) {
-  KeyDoc doc{key, "number", "deg", formatNumber(radToDeg(ref_rad(defaults()))), range_deg.text(),
+Entry degrees(std::string key, Range range_deg, const Ref<double>& ref_rad, std::string meaning) {
+  KeyDoc doc{std::move(key), "number", "deg", formatNumber(radToDeg(ref_rad(defaults()))), range_deg.text(),
              std::move(meaning)};
   return {doc, false, [range_deg, ref_rad](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref_rad(s) = degToRad(parseNumber(n, k, c, range_deg));
           }};
 }
 
-Entry boolean(std::string key, Ref<bool> ref, std::string meaning) {
-  KeyDoc doc{key, "bool", "-", ref(defaults()) ? "true" : "false", "true, false", std::move(meaning)};
+Entry boolean(std::string key, const Ref<bool>& ref, std::string meaning) {
+  KeyDoc doc{std::move(key), "bool", "-", ref(defaults()) ? "true" : "false", "true, false", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseBool(n, k, c);
           }};
 }
 
-Entry text(std::string key, std::string def, Ref<std::string> ref, std::string meaning) {
-  KeyDoc doc{key, "string", "-", std::move(def), "any", std::move(meaning)};
+Entry text(std::string key, std::string def, const Ref<std::string>& ref, std::string meaning) {
+  KeyDoc doc{std::move(key), "string", "-", std::move(def), "any", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseString(n, k, c);
           }};
 }
 
-Entry vec3(std::string key, Ref<Vec3<double>> ref, std::string meaning) {
-  KeyDoc doc{key, "[x, y, z]", "m", formatVec(ref(defaults())), "finite", std::move(meaning)};
+Entry vec3(std::string key, const Ref<Vec3<double>>& ref, std::string meaning) {
+  KeyDoc doc{std::move(key), "[x, y, z]", "m", formatVec(ref(defaults())), "finite", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseVec3(n, k, c);
           }};
@@ -369,7 +369,7 @@ Entry vec3(std::string key, Ref<Vec3<double>> ref, std::string meaning) {
 
 template <class E>
 Entry choice(std::string key, Ref<E> ref, std::string meaning) {
-  KeyDoc doc{key, "one of " + choiceText<E>(), "-", detail::nameOf(ref(defaults())), choiceText<E>(),
+  KeyDoc doc{std::move(key), "one of " + choiceText<E>(), "-", detail::nameOf(ref(defaults())), choiceText<E>(),
              std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseChoice<E>(n, k, c);
@@ -388,7 +388,7 @@ Entry withDefaultText(Entry e, std::string def) {
 }
 
 /// The four keys of a sliding-mode block under `prefix`.
-void smcKeys(std::vector<Entry>& t, const std::string& prefix, Ref<SmcGains> gains, const std::string& axis) {
+void smcKeys(std::vector<Entry>& t, const std::string& prefix, const Ref<SmcGains>& gains, const std::string& axis) {
   const auto field = [gains](double SmcGains::*m) -> Ref<double> {
     return [gains, m](Scenario& s) -> double& { return gains(s).*m; };
   };
@@ -403,7 +403,7 @@ void smcKeys(std::vector<Entry>& t, const std::string& prefix, Ref<SmcGains> gai
 }
 
 /// The keys of an angle reference model under `prefix` (rates in deg/s in the file).
-void referenceKeys(std::vector<Entry>& t, const std::string& prefix, Ref<ReferenceConfig> ref,
+void referenceKeys(std::vector<Entry>& t, const std::string& prefix, const Ref<ReferenceConfig>& ref,
                    const std::string& axis) {
   const auto field = [ref](double ReferenceConfig::*m) -> Ref<double> {
     return [ref, m](Scenario& s) -> double& { return ref(s).*m; };
@@ -420,7 +420,7 @@ void referenceKeys(std::vector<Entry>& t, const std::string& prefix, Ref<Referen
   t.back().doc.unit = "deg/s^2";
 }
 
-#define AUVLOS_REF(member) [](Scenario& s) -> auto& { return s.member; }
+#define AUVLOS_REF(member) ([](Scenario& s) -> auto& { return s.member; })
 
 const std::vector<Entry>& schema() {
   static const std::vector<Entry> table = [] {
