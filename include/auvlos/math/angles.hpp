@@ -16,6 +16,10 @@ T ssa(T angle_rad) noexcept {
   static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
   using std::floor;
   constexpr T kTwoPi = T(2) * kPi<T>;
+  // Fast path: most angles are already wrapped, and the general formula returns them unchanged.
+  if (angle_rad >= -kPi<T> && angle_rad < kPi<T>) {
+    return angle_rad;
+  }
   T wrapped = angle_rad - kTwoPi * floor((angle_rad + kPi<T>) / kTwoPi);
   // Rounding can land exactly on +pi (or a hair outside); fold it back into the interval.
   if (wrapped >= kPi<T>) {
