@@ -15,7 +15,7 @@ using Catch::Matchers::WithinAbs;
 namespace {
 
 template <class T>
-auvlos::Autopilot<T> configured(auvlos::AutopilotParams<T> p = {}) {
+auvlos::Autopilot<T> configured(const auvlos::AutopilotParams<T>& p = {}) {
   auvlos::Autopilot<T> ap;
   REQUIRE(ap.setParams(p) == Status::kOk);
   return ap;

@@ -26,7 +26,7 @@ Follower<T> demoLoop() {
 
 /// One tick at the firmware period, flattened for the checks below.
 template <class T>
-struct Tick {
+struct TickResult {
   T rudder_rad, stern_plane_rad, propeller_rpm, heading_cmd_rad, pitch_cmd_rad;
   T cross_track_m, vertical_track_m, lyapunov;
   std::size_t segment;
@@ -34,9 +34,9 @@ struct Tick {
 };
 
 template <class T>
-Tick<T> tick(Follower<T>& loop, const auvlos::NavState<T>& nav) {
+TickResult<T> tick(Follower<T>& loop, const auvlos::NavState<T>& nav) {
   const auvlos::PathFollowerOutput<T> o = loop.update(nav, kControlPeriodS<T>);
-  return Tick<T>{o.command.rudder_rad,       o.command.stern_plane_rad, o.command.rpm,
+  return TickResult<T>{o.command.rudder_rad,       o.command.stern_plane_rad, o.command.rpm,
                  o.guidance.heading_rad,     o.guidance.pitch_rad,      o.guidance.cross_track_m,
                  o.guidance.vertical_track_m, o.guidance.lyapunov,      o.guidance.segment,
                  o.status};
@@ -58,7 +58,7 @@ TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[fi
   Follower<T> loop = demoLoop<T>();
   const double tol = 1e-5;
 
-  const Tick<T> on_path = tick(loop, at(T(10), T(0), T(5)));
+  const TickResult<T> on_path = tick(loop, at(T(10), T(0), T(5)));
   CHECK(on_path.status == auvlos::Status::kOk);
   CHECK(on_path.segment == 0);
   CHECK_THAT(static_cast<double>(on_path.cross_track_m), WithinAbs(0.0, tol));
@@ -66,13 +66,13 @@ TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[fi
   CHECK_THAT(static_cast<double>(on_path.pitch_cmd_rad), WithinAbs(0.0, tol));
 
   // 8 m to starboard with an 8 m look-ahead: steer 45 degrees to port.
-  const Tick<T> starboard = tick(loop, at(T(10), T(8), T(5)));
+  const TickResult<T> starboard = tick(loop, at(T(10), T(8), T(5)));
   CHECK_THAT(static_cast<double>(starboard.cross_track_m), WithinAbs(8.0, tol));
   CHECK_THAT(static_cast<double>(starboard.heading_cmd_rad), WithinAbs(-std::atan(1.0), tol));
   CHECK_THAT(static_cast<double>(starboard.lyapunov), WithinAbs(32.0, 1e-4));
 
   // 8 m below the path: nose up by atan(1), limited to the 0.35 rad pitch command.
-  const Tick<T> below = tick(loop, at(T(10), T(0), T(13)));
+  const TickResult<T> below = tick(loop, at(T(10), T(0), T(13)));
   CHECK_THAT(static_cast<double>(below.vertical_track_m), WithinAbs(8.0, tol));
   CHECK_THAT(static_cast<double>(below.pitch_cmd_rad), WithinAbs(0.35, tol));
 }
@@ -80,8 +80,8 @@ TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[fi
 TEMPLATE_TEST_CASE("a non-finite sample holds the last command", "[firmware]", float, double) {
   using T = TestType;
   Follower<T> loop = demoLoop<T>();
-  const Tick<T> good = tick(loop, at(T(12), T(3), T(6)));
-  const Tick<T> bad = tick(loop, at(std::numeric_limits<T>::quiet_NaN(), T(3), T(6)));
+  const TickResult<T> good = tick(loop, at(T(12), T(3), T(6)));
+  const TickResult<T> bad = tick(loop, at(std::numeric_limits<T>::quiet_NaN(), T(3), T(6)));
   CHECK(bad.status == auvlos::Status::kNonFiniteInput);
   CHECK(bad.rudder_rad == good.rudder_rad);
   CHECK(bad.stern_plane_rad == good.stern_plane_rad);
@@ -96,7 +96,7 @@ TEMPLATE_TEST_CASE("crossing end planes switches one segment per tick then finis
   // Past w1 and even past the end plane of leg 1 -> 2: still only one switch.
   CHECK(tick(loop, at(T(41), T(41), T(10))).segment == 1);
   CHECK(tick(loop, at(T(41), T(41), T(10))).segment == 2);
-  const Tick<T> last = tick(loop, at(T(-1), T(40), T(10)));
+  const TickResult<T> last = tick(loop, at(T(-1), T(40), T(10)));
   CHECK(last.segment == 2);
   CHECK(last.status == auvlos::Status::kFinished);
   // The last leg heads west.
@@ -109,7 +109,7 @@ TEMPLATE_TEST_CASE("every table row gives commands within the actuator limits", 
   Follower<T> loop = demoLoop<T>();
   const auvlos::PathFollowerParams<T> limits = firmwareParams<T>();
   for (const TableInput& row : kTableInputs) {
-    const Tick<T> out = tick(loop, toNavState<T>(row));
+    const TickResult<T> out = tick(loop, toNavState<T>(row));
     CHECK(std::fabs(out.rudder_rad) <= limits.control.heading_smc.rudder_limit_rad);
     CHECK(std::fabs(out.stern_plane_rad) <= limits.control.pitch.stern_plane_limit_rad);
     CHECK(std::fabs(out.propeller_rpm) <= limits.control.speed.rpm_limit);
