@@ -18,6 +18,7 @@
 
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
+#include "auvlos/sim/log/summary.hpp"
 #include "auvlos/sim/scenario/run.hpp"
 
 namespace auvlos::sim {
@@ -59,22 +60,6 @@ double keep(double v) { return std::isnan(v) ? kNaN : std::strtod(number(v).c_st
 
 std::string jsonNumber(double v) { return std::isfinite(v) ? number(v) : "null"; }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 void requireValid(const CampaignConfig& c) {
   if (c.runs == 0) {
@@ -418,9 +403,9 @@ std::string toJson(const CampaignSummary& s, const std::string& scenario_name, c
   };
   std::string statuses;
   for (const auto& [name, count] : s.statuses) {
-    statuses += (statuses.empty() ? "" : ", ") + jsonString(name) + ": " + std::to_string(count);
+    statuses += (statuses.empty() ? "" : ", ") + jsonQuoted(name) + ": " + std::to_string(count);
   }
-  return "{\n  \"scenario\": " + jsonString(scenario_name) + ",\n  \"campaign_runs\": " + std::to_string(config.runs) +
+  return "{\n  \"scenario\": " + jsonQuoted(scenario_name) + ",\n  \"campaign_runs\": " + std::to_string(config.runs) +
          ",\n  \"seed\": " + std::to_string(config.seed) + ",\n  \"runs\": " + std::to_string(s.runs) +
          ",\n  \"reached\": " + std::to_string(s.reached) + ",\n  \"success_rate\": " + jsonNumber(s.success_rate) +
          ",\n  \"statuses\": {" + statuses + "},\n  \"time_s\": " + stats(s.time_s) +
@@ -435,9 +420,9 @@ std::string toJson(const CampaignManifest& m) {
   const CampaignVariation& v = m.config.variation;
   std::string overrides;
   for (const std::string& o : m.overrides) {
-    overrides += (overrides.empty() ? "" : ", ") + jsonString(o);
+    overrides += (overrides.empty() ? "" : ", ") + jsonQuoted(o);
   }
-  return "{\n  \"scenario\": " + jsonString(m.scenario) + ",\n  \"runs\": " + std::to_string(m.config.runs) +
+  return "{\n  \"scenario\": " + jsonQuoted(m.scenario) + ",\n  \"runs\": " + std::to_string(m.config.runs) +
          ",\n  \"seed\": " + std::to_string(m.config.seed) + ",\n  \"shard\": \"" + shardText(m.shard) +
          "\",\n  \"overrides\": [" + overrides + "],\n  \"variation\": {\"position_m\": " + number(v.position_m) +
          ", \"depth_m\": " + number(v.depth_m) + ", \"heading_rad\": " + number(v.heading_rad) +

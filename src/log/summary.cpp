@@ -18,7 +18,19 @@ std::string jsonNumber(double v) {
   return out;
 }
 
-std::string jsonString(const std::string& v) {
+
+std::string fixed(double v, int decimals) {
+  if (!std::isfinite(v)) {
+    return "-";
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string jsonQuoted(const std::string& v) {
   std::string out = "\"";
   for (const char c : v) {
     if (c == '"' || c == '\\') {
@@ -35,24 +47,13 @@ std::string jsonString(const std::string& v) {
   return out + "\"";
 }
 
-std::string fixed(double v, int decimals) {
-  if (!std::isfinite(v)) {
-    return "-";
-  }
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-}  // namespace
-
 std::string toJson(const Summary& s) {
   std::string out = "{\n";
   const auto field = [&out](const char* key, const std::string& value, bool last = false) {
     out += std::string("  \"") + key + "\": " + value + (last ? "\n" : ",\n");
   };
-  field("scenario", jsonString(s.scenario));
-  field("status", jsonString(s.status));
+  field("scenario", jsonQuoted(s.scenario));
+  field("status", jsonQuoted(s.status));
   field("reached", s.reached ? "true" : "false");
   field("waypoints_reached", std::to_string(s.waypoints_reached));
   field("waypoints_total", std::to_string(s.waypoints_total));

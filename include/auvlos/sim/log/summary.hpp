@@ -61,6 +61,9 @@ struct Summary {
   int exit_code{0};                     ///< 0 completed, 1 failed
 };
 
+/// A string as a JSON string literal: quoted, with quote, backslash and control characters escaped.
+std::string jsonQuoted(const std::string& v);
+
 /// The summary as a JSON object (one key per line, non-finite numbers as null).
 std::string toJson(const Summary& s);
 /// The summary as a few human-readable lines.
