@@ -189,6 +189,11 @@ class Autopilot {
     worst(u.status);
 
     out.status = status;
+    // Finite inputs with extreme accepted gains can still overflow (inf - inf): never let a
+    // non-finite command out, hold the last one and say so.
+    if (!allFinite(out.rudder_rad, out.stern_plane_rad, out.rpm, out.pitch_cmd_rad)) {
+      return held(Status::kNonFiniteInput);
+    }
     last_ = out;
     return out;
   }
