@@ -126,10 +126,15 @@ void forEachReal(C& c, Params& p, F&& f) noexcept {
 }
 
 /// A C enum value as the C++ enum, or false when it names no enumerator up to `last`.
+/// A C caller may store any int in an enum field; reading such a value through the C++ enum
+/// type is undefined, so the field's bytes are read as its underlying integer instead.
 template <class E, class CEnum>
-bool toEnum(CEnum value, E last, E& out) noexcept {
-  const long v = static_cast<long>(value);
-  if (v < 0 || v > static_cast<long>(last)) {
+bool toEnum(const CEnum& field, E last, E& out) noexcept {
+  std::underlying_type_t<CEnum> raw{};
+  static_assert(sizeof raw == sizeof field, "C enum field and its underlying integer differ in size");
+  std::memcpy(&raw, &field, sizeof raw);
+  const long long v = static_cast<long long>(raw);
+  if (v < 0 || v > static_cast<long long>(last)) {
     return false;
   }
   out = static_cast<E>(v);
