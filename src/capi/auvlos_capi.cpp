@@ -125,15 +125,21 @@ void forEachReal(C& c, Params& p, F&& f) noexcept {
   f(c.rpm_limit, a.speed.rpm_limit);
 }
 
+/// The integer a C caller stored in an enum object. C lets that be any int; reading an
+/// out-of-range value through the C++ enum type is undefined, so the object's bytes are read
+/// as its underlying integer instead.
+template <class CEnum>
+long long rawEnumValue(const CEnum& object) noexcept {
+  std::underlying_type_t<CEnum> raw{};
+  static_assert(sizeof raw == sizeof object, "C enum and its underlying integer differ in size");
+  std::memcpy(&raw, &object, sizeof raw);
+  return static_cast<long long>(raw);
+}
+
 /// A C enum value as the C++ enum, or false when it names no enumerator up to `last`.
-/// A C caller may store any int in an enum field; reading such a value through the C++ enum
-/// type is undefined, so the field's bytes are read as its underlying integer instead.
 template <class E, class CEnum>
 bool toEnum(const CEnum& field, E last, E& out) noexcept {
-  std::underlying_type_t<CEnum> raw{};
-  static_assert(sizeof raw == sizeof field, "C enum field and its underlying integer differ in size");
-  std::memcpy(&raw, &field, sizeof raw);
-  const long long v = static_cast<long long>(raw);
+  const long long v = rawEnumValue(field);
   if (v < 0 || v > static_cast<long long>(last)) {
     return false;
   }
@@ -295,11 +301,8 @@ auvlos_status_t auvlos_step(auvlos_state_t* state, const auvlos_nav_t* nav, auvl
 }
 
 const char* auvlos_status_string(auvlos_status_t status) {
-  const int v = static_cast<int>(status);
-  if (v < 0 || v > static_cast<int>(auvlos::Status::kIndexOutOfRange)) {
-    return "unknown";
-  }
-  return auvlos::toString(static_cast<auvlos::Status>(v));
+  auvlos::Status s{};
+  return toEnum(status, auvlos::Status::kIndexOutOfRange, s) ? auvlos::toString(s) : "unknown";
 }
 
 }  // extern "C"
