@@ -1,16 +1,15 @@
 // Tests for include/auvlos/control/dare.hpp: closed-form scalar Riccati solution, a double
-// integrator against the stable invariant subspace of the symplectic matrix (Laub 1979),
-// the DARE residual, and the status of bad or unsolvable problems.
+// integrator against the plain Riccati recursion run to its fixed point, the DARE residual,
+// closed-loop stability, and the status of bad or unsolvable problems.
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <complex>
 #include <limits>
 
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include "auvlos/control/dare.hpp"
+#include "control_test_support.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -39,34 +38,21 @@ TEMPLATE_TEST_CASE("scalar riccati iteration matches the closed-form root", "[co
   CHECK(std::abs(a - b * k_exact) < 1.0);  // the unstable plant is stabilised
 }
 
-TEMPLATE_TEST_CASE("double integrator riccati solution matches the symplectic eigenvector solution", "[control][dare]",
+TEMPLATE_TEST_CASE("double integrator riccati solution matches the converged riccati recursion", "[control][dare]",
                    float, double) {
   using T = TestType;
   const double h = 0.5;
   Eigen::Matrix2d a;
   a << 1, h, 0, 1;
-  Eigen::Vector2d b(h * h / 2, h);
+  const Eigen::Vector2d b(h * h / 2, h);
   const Eigen::Matrix2d q = Eigen::Vector2d(1.0, 0.5).asDiagonal();
   const double r = 0.1;
 
-  // Independent solution: stable invariant subspace of the symplectic pencil (A invertible).
-  const Eigen::Matrix2d a_inv_t = a.inverse().transpose();
-  const Eigen::Matrix2d g = b * b.transpose() / r;
-  Eigen::Matrix4d z;
-  z << a + g * a_inv_t * q, -g * a_inv_t, -a_inv_t * q, a_inv_t;
-  Eigen::EigenSolver<Eigen::Matrix4d> es(z);
-  Eigen::Matrix<std::complex<double>, 4, 2> stable;
-  int n = 0;
-  for (int i = 0; i < 4; ++i) {
-    if (std::abs(es.eigenvalues()(i)) < 1.0) {
-      REQUIRE(n < 2);
-      stable.col(n++) = es.eigenvectors().col(i);
-    }
-  }
-  REQUIRE(n == 2);
-  const Eigen::Matrix2cd p_c = stable.bottomRows<2>() * stable.topRows<2>().inverse();
-  const Eigen::Matrix2d p_ref = p_c.real();
-  REQUIRE(p_c.imag().norm() < 1e-9);
+  // Independent solution: the plain recursion, many small steps instead of doubling.
+  const Eigen::Matrix2d p_ref =
+      auvlos_test::riccatiRecursion<2, 1>(a, b, q, Eigen::Matrix<double, 1, 1>::Constant(r));
+  REQUIRE(p_ref.allFinite());
+  REQUIRE(p_ref.determinant() > 0);
 
   const auto res = auvlos::solveDare<T, 2, 1>(a.cast<T>(), b.cast<T>(), q.cast<T>(),
                                               Eigen::Matrix<T, 1, 1>::Constant(T(r)));
@@ -85,7 +71,8 @@ TEMPLATE_TEST_CASE("double integrator riccati solution matches the symplectic ei
   CHECK((res.gain.template cast<double>() - k_ref).cwiseAbs().maxCoeff() < relTol<T>() * 10 * k_ref.norm());
   // Closed loop stable.
   const Eigen::Matrix2d acl = a - b * res.gain.template cast<double>();
-  CHECK(acl.eigenvalues().cwiseAbs().maxCoeff() < 1.0);
+  CHECK(auvlos_test::isSchurStable<2>(acl));
+  CHECK_FALSE(auvlos_test::isSchurStable<2>(a));  // the open loop is not
 }
 
 TEST_CASE("riccati iteration reports not converged when the budget is too small or the plant unstabilisable",

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "auvlos/control/anti_windup.hpp"
@@ -84,7 +85,7 @@ TEST_CASE("smc gains outside their ranges are rejected", "[control][smc]") {
   bad.damping_gain = -0.1;
   CHECK_FALSE(auvlos::gainsAreValid(bad));
   bad = good;
-  bad.switching_gain_radps = INFINITY;
+  bad.switching_gain_radps = std::numeric_limits<double>::infinity();
   CHECK_FALSE(auvlos::gainsAreValid(bad));
   bad = good;
   bad.boundary_layer_radps = 0;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include "auvlos/control/lqr_heading.hpp"
 #include "auvlos/control/speed_controller.hpp"
@@ -118,7 +118,7 @@ TEMPLATE_TEST_CASE("lqr heading converges on the nominal and on a mismatched nom
   // The design model closed with the gain is stable.
   const auto m = auvlos::discretizeNomotoHeading(0.25, 1.0, 0.02);
   const Eigen::Matrix3d acl = m.a - m.b * c.gain().template cast<double>();
-  CHECK(acl.eigenvalues().cwiseAbs().maxCoeff() < 1.0);
+  CHECK(auvlos_test::isSchurStable<3>(acl));
   const auto nominal = auvlos_test::runHeadingStep(c, auvlos_test::NomotoPlant{}, 1.0, 120.0);
   CHECK(std::fabs(nominal.final_error) < 1e-3);
   CHECK(nominal.overshoot < 2.0 * 3.14159265 / 180);
