@@ -20,6 +20,7 @@ option(AUVLOS_BUILD_APPS "Build auvsim and the other apps" ${AUVLOS_HOST_DEFAULT
 option(AUVLOS_BUILD_BENCHMARKS "Build the Google Benchmark app" ${AUVLOS_HOST_DEFAULT})
 option(AUVLOS_BUILD_FIRMWARE "Build the Cortex-M firmware images (cross builds)" ${CMAKE_CROSSCOMPILING})
 option(AUVLOS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(AUVLOS_HEADER_CHECK "With the tests: compile every public header on its own" ON)
 option(AUVLOS_INSTALL "Generate the install rules" ${AUVLOS_TOP_LEVEL})
 option(AUVLOS_WERROR "Treat warnings on auvlos's own targets as errors" OFF)
 

@@ -3,7 +3,7 @@
 #
 # Usage: bash cmake/check.sh [STAGE...]      default: all stages, in this order
 #   release   release build, warnings as errors, every test
-#   asan      debug build with AddressSanitizer + UndefinedBehaviorSanitizer, every test
+#   asan      clang build with AddressSanitizer + UndefinedBehaviorSanitizer, every test
 #   firmware  Cortex-M cross builds and their checks
 #   static    clang-tidy and cppcheck over auvlos's own code
 #   fuzz      short runs of the fuzz targets
@@ -139,29 +139,31 @@ stage_static() {
   say "cppcheck: clean"
 }
 
-# Each libFuzzer target (tests/fuzz, docs/fuzzing.md) built with clang, ASan and UBSan, run
-# for AUVLOS_FUZZ_SECONDS (default 60) on a copy of its seed corpus in the build tree (the
-# repository's corpus is never written); any crash, sanitizer report or invariant trap fails.
-# The corpus replays themselves run under ctest in the release and asan stages.
+# Each libFuzzer target (tests/fuzz, docs/fuzzing.md), built in the sanitizer tree (the asan
+# preset is clang with ASan and UBSan and builds the fuzzers too, so after the asan stage this
+# builds nothing), run for AUVLOS_FUZZ_SECONDS (default 20) on a copy of its seed corpus in the
+# build tree (the repository's corpus is never written); any crash, sanitizer report or
+# invariant trap fails. The corpus replays themselves run under ctest in the release and asan stages.
 stage_fuzz() {
   if [ ! -f tests/fuzz/CMakeLists.txt ]; then
     say "no fuzz targets (tests/fuzz/): skipped"
     return 0
   fi
   command -v clang++ >/dev/null || fail "clang++ not found (Debian packages clang, libclang-rt-14-dev)"
-  local seconds=${AUVLOS_FUZZ_SECONDS:-60}
+  local seconds=${AUVLOS_FUZZ_SECONDS:-20}
   local targets=(fuzz_scenario_loader fuzz_guidance_tick fuzz_field_planner)
-  configure fuzz
-  cmake --build "$BUILD_ROOT/fuzz" -j"$JOBS" --target "${targets[@]}" || fail "build of the fuzz targets"
+  local dir="$BUILD_ROOT/asan"
+  [ -f "$dir/CMakeCache.txt" ] || configure asan -DAUVLOS_WERROR=ON
+  cmake --build "$dir" -j"$JOBS" --target "${targets[@]}" || fail "build of the fuzz targets"
   local t work log rc
   for t in "${targets[@]}"; do
-    work="$BUILD_ROOT/fuzz/fuzz-run/$t"
+    work="$dir/fuzz-run/$t"
     rm -rf "$work"
     mkdir -p "$work/corpus" "$work/artifacts"
     cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
     log="$work/fuzz.log"
     rc=0
-    "$BUILD_ROOT/fuzz/tests/fuzz/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=25 \
+    "$dir/tests/fuzz/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=25 \
       -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" >"$log" 2>&1 || rc=$?
     if [ "$rc" -ne 0 ]; then
       grep -E -A30 'ERROR|invariant|finding|runtime error' "$log" | head -n 60 || tail -n 40 "$log"

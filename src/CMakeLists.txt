@@ -5,15 +5,14 @@ find_package(yaml-cpp REQUIRED)
 
 file(GLOB_RECURSE AUVLOS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER AUVLOS_SIM_SOURCES EXCLUDE REGEX "/capi/")  # the C API is auvlos::c (top level)
-if(NOT AUVLOS_SIM_SOURCES)
-  # No simulator sources yet: an interface target keeps the name usable.
-  add_library(auvlos_sim INTERFACE)
-  target_link_libraries(auvlos_sim INTERFACE auvlos::core Boost::headers yaml-cpp)
-else()
-  add_library(auvlos_sim STATIC ${AUVLOS_SIM_SOURCES})
-  target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp)
-  target_compile_features(auvlos_sim PUBLIC cxx_std_17)
-  auvlos_set_warnings(auvlos_sim)
+add_library(auvlos_sim STATIC ${AUVLOS_SIM_SOURCES})
+target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp)
+target_compile_features(auvlos_sim PUBLIC cxx_std_17)
+auvlos_set_warnings(auvlos_sim)
+if(AUVLOS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # Coverage feedback for the scenario-loader fuzzer (tests/fuzz): the loader is compiled here.
+  # Programs that link the library without libFuzzer get the sanitizer runtime's no-op hooks.
+  target_compile_options(auvlos_sim PRIVATE -fsanitize=fuzzer-no-link)
 endif()
 add_library(auvlos::sim ALIAS auvlos_sim)
 set_target_properties(auvlos_sim PROPERTIES EXPORT_NAME sim)
