@@ -25,6 +25,13 @@ option(AUVLOS_INSTALL "Generate the install rules" ${AUVLOS_TOP_LEVEL})
 option(AUVLOS_WERROR "Treat warnings on auvlos's own targets as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+# The fuzzers and the code they cover are built with libFuzzer's coverage hooks, which only a
+# sanitizer runtime provides to the other programs of the tree: fuzz in a sanitizer build.
+if(AUVLOS_BUILD_FUZZERS AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  message(FATAL_ERROR "AUVLOS_BUILD_FUZZERS=ON needs an AddressSanitizer build: use the asan preset "
+                      "(cmake --preset asan), or add -fsanitize=address,undefined to CMAKE_CXX_FLAGS, "
+                      "CMAKE_C_FLAGS and CMAKE_EXE_LINKER_FLAGS")
+endif()
 include(AuvlosWarnings)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -114,7 +114,7 @@ stage_static() {
   [ -f "$BUILD_ROOT/release/compile_commands.json" ] || configure release -DAUVLOS_WERROR=ON
   local tidy_log="$BUILD_ROOT/clang-tidy.log"
   say "clang-tidy ($(clang-tidy --version | grep -o 'version [0-9.]*'), checks from .clang-tidy)"
-  local tidy_rc=0
+  local tidy_rc=0 t_tidy=$SECONDS
   local runner
   runner=$(command -v run-clang-tidy-14 || command -v run-clang-tidy) ||
     fail "run-clang-tidy not found (Debian package clang-tidy)"
@@ -125,9 +125,10 @@ stage_static() {
     grep -v -E '^(clang-tidy|[0-9]+ warnings? generated|Suppressed [0-9]+ warnings|Use -header-filter|Running clang-tidy|Enabled checks)' "$tidy_log" || true
     fail "clang-tidy found problems (full log: $tidy_log)"
   fi
-  say "clang-tidy: clean"
+  say "clang-tidy: clean ($((SECONDS - t_tidy)) s)"
 
   say "cppcheck ($(cppcheck --version))"
+  local t_cppcheck=$SECONDS
   local dirs=()
   for d in include src apps tests docs/examples; do [ -d "$d" ] && dirs+=("$d"); done
   cppcheck --quiet --error-exitcode=1 --inline-suppr -j "$JOBS" \
@@ -136,7 +137,7 @@ stage_static() {
     -I include -I tests \
     --cppcheck-build-dir="$(mkdir -p "$BUILD_ROOT/cppcheck" && echo "$BUILD_ROOT/cppcheck")" \
     "${dirs[@]}" || fail "cppcheck found problems"
-  say "cppcheck: clean"
+  say "cppcheck: clean ($((SECONDS - t_cppcheck)) s)"
 }
 
 # Each libFuzzer target (tests/fuzz, docs/fuzzing.md), built in the sanitizer tree (the asan

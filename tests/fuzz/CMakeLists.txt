@@ -2,7 +2,7 @@
 #  - Always (with the tests): a corpus replay runner per target, `fuzz_corpus_<target>` under
 #    ctest, which feeds every file of tests/fuzz/corpus/<target>/ once (any compiler).
 #  - With AUVLOS_BUILD_FUZZERS=ON and clang: the libFuzzer binaries `<target>` themselves
-#    (preset `fuzz`; cmake/check.sh fuzz runs them for a bounded time).
+#    (preset `asan`; cmake/check.sh fuzz runs them for a bounded time).
 set(AUVLOS_FUZZ_TARGETS fuzz_guidance_tick fuzz_field_planner)
 if(TARGET auvlos::sim)
   list(APPEND AUVLOS_FUZZ_TARGETS fuzz_scenario_loader)
@@ -17,26 +17,31 @@ function(auvlos_fuzz_link target name)
   auvlos_set_warnings(${target})
 endfunction()
 
+set(fuzzers OFF)
+if(AUVLOS_BUILD_FUZZERS)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(fuzzers ON)
+  else()
+    message(WARNING "AUVLOS_BUILD_FUZZERS needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}: "
+                    "only the corpus replay runners are built")
+  endif()
+endif()
+
+# Each target file is compiled once (an object library) and linked twice: with the replay
+# main, and, with libFuzzer, as the fuzzer itself. For the fuzzer its code carries the
+# coverage hooks; the replay runner gets the sanitizer runtime's no-op ones.
 foreach(name IN LISTS AUVLOS_FUZZ_TARGETS)
-  add_executable(${name}_replay ${name}.cpp corpus_runner.cpp)
+  add_library(${name}_obj OBJECT ${name}.cpp)
+  auvlos_fuzz_link(${name}_obj ${name})
+  add_executable(${name}_replay corpus_runner.cpp $<TARGET_OBJECTS:${name}_obj>)
   auvlos_fuzz_link(${name}_replay ${name})
   add_test(NAME fuzz_corpus_${name}
            COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-endforeach()
-
-if(NOT AUVLOS_BUILD_FUZZERS)
-  return()
-endif()
-if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(WARNING "AUVLOS_BUILD_FUZZERS needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}: "
-                  "only the corpus replay runners are built")
-  return()
-endif()
-foreach(name IN LISTS AUVLOS_FUZZ_TARGETS)
-  add_executable(${name} ${name}.cpp)
-  auvlos_fuzz_link(${name} ${name})
-  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-                                         -fno-omit-frame-pointer
-                                         -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  if(fuzzers)
+    target_compile_options(${name}_obj PRIVATE -fsanitize=fuzzer-no-link
+      -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignorelist.txt)
+    add_executable(${name} $<TARGET_OBJECTS:${name}_obj>)
+    auvlos_fuzz_link(${name} ${name})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endif()
 endforeach()
