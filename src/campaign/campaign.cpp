@@ -58,7 +58,6 @@ std::string number(double v) {
 /// The value the KPI CSV keeps of v (what parsing its text gives back).
 double keep(double v) { return std::isnan(v) ? kNaN : std::strtod(number(v).c_str(), nullptr); }
 
-std::string jsonNumber(double v) { return std::isfinite(v) ? number(v) : "null"; }
 
 
 void requireValid(const CampaignConfig& c) {

@@ -9,16 +9,6 @@
 namespace auvlos::sim {
 namespace {
 
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) {
-    return "null";
-  }
-  std::string out;
-  appendNumber(out, v);
-  return out;
-}
-
-
 std::string fixed(double v, int decimals) {
   if (!std::isfinite(v)) {
     return "-";
@@ -29,6 +19,15 @@ std::string fixed(double v, int decimals) {
 }
 
 }  // namespace
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) {
+    return "null";
+  }
+  std::string out;
+  appendNumber(out, v);
+  return out;
+}
 
 std::string jsonQuoted(const std::string& v) {
   std::string out = "\"";

@@ -6,16 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "../detail/checks.hpp"
+
 namespace auvlos::sim {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559005768;
 
-void require(bool ok, const char* field, const char* rule) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("CurrentModelParams.") + field + " " + rule);
-  }
-}
+void requireCurrentParam(bool ok, const char* field, const char* rule) { detail::requireParam(ok, "CurrentModelParams", field, rule); }
 
 // x_{k+1} = φ x_k + σ √(1 − φ²) N, φ = e^{−dt/τ}: exact for ẋ = −x/τ + w.
 double gaussMarkovStep(double x, double phi, double stddev, double normal) {
@@ -26,14 +24,14 @@ double gaussMarkovStep(double x, double phi, double stddev, double normal) {
 
 CurrentModel::CurrentModel(const CurrentModelParams& params) : params_(params) {
   const auto nonneg = [](double x) { return std::isfinite(x) && x >= 0.0; };
-  require(nonneg(params.mean_speed_mps), "mean_speed_mps", "must be finite and >= 0");
-  require(std::isfinite(params.mean_direction_rad), "mean_direction_rad", "must be finite");
-  require(std::isfinite(params.time_constant_s) && params.time_constant_s > 0.0, "time_constant_s",
+  requireCurrentParam(nonneg(params.mean_speed_mps), "mean_speed_mps", "must be finite and >= 0");
+  requireCurrentParam(std::isfinite(params.mean_direction_rad), "mean_direction_rad", "must be finite");
+  requireCurrentParam(std::isfinite(params.time_constant_s) && params.time_constant_s > 0.0, "time_constant_s",
           "must be finite and > 0");
-  require(nonneg(params.speed_stddev_mps), "speed_stddev_mps", "must be finite and >= 0");
-  require(nonneg(params.direction_stddev_rad), "direction_stddev_rad", "must be finite and >= 0");
-  require(nonneg(params.max_speed_deviation_mps), "max_speed_deviation_mps", "must be finite and >= 0");
-  require(nonneg(params.max_direction_deviation_rad), "max_direction_deviation_rad",
+  requireCurrentParam(nonneg(params.speed_stddev_mps), "speed_stddev_mps", "must be finite and >= 0");
+  requireCurrentParam(nonneg(params.direction_stddev_rad), "direction_stddev_rad", "must be finite and >= 0");
+  requireCurrentParam(nonneg(params.max_speed_deviation_mps), "max_speed_deviation_mps", "must be finite and >= 0");
+  requireCurrentParam(nonneg(params.max_direction_deviation_rad), "max_direction_deviation_rad",
           "must be finite and >= 0");
   reset();
 }

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "../detail/checks.hpp"
+
 #include <Eigen/LU>
 
 
@@ -85,11 +87,7 @@ Vec6<double> restoring(double weight_n, double buoyancy_n, const Vec3<double>& r
 
 double clipSymmetric(double x, double limit) { return std::clamp(x, -limit, limit); }
 
-void require(bool ok, const char* field, const char* rule) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("Remus100Params.") + field + " " + rule);
-  }
-}
+void requireRemusParam(bool ok, const char* field, const char* rule) { detail::requireParam(ok, "Remus100Params", field, rule); }
 
 struct NamedValue {
   double value;      // the parameter's value
@@ -108,7 +106,7 @@ void validate(const Remus100Params& p) {
       {p.propeller_time_constant_s, "propeller_time_constant_s"},
       {p.propeller_diameter_m, "propeller_diameter_m"}, {p.advance_ratio_max, "advance_ratio_max"}};
   for (const NamedValue& f : positive) {
-    require(std::isfinite(f.value) && f.value > 0.0, f.name, "must be finite and > 0");
+    requireRemusParam(std::isfinite(f.value) && f.value > 0.0, f.name, "must be finite and > 0");
   }
   const NamedValue non_negative[] = {
       {p.hull_drag_coefficient, "hull_drag_coefficient"},
@@ -117,20 +115,20 @@ void validate(const Remus100Params& p) {
       {p.roll_damping_ratio, "roll_damping_ratio"}, {p.pitch_damping_ratio, "pitch_damping_ratio"},
       {p.advance_speed_ratio, "advance_speed_ratio"}, {p.thrust_deduction, "thrust_deduction"}};
   for (const NamedValue& f : non_negative) {
-    require(std::isfinite(f.value) && f.value >= 0.0, f.name, "must be finite and >= 0");
+    requireRemusParam(std::isfinite(f.value) && f.value >= 0.0, f.name, "must be finite and >= 0");
   }
   const NamedValue finite[] = {{p.net_buoyancy_n, "net_buoyancy_n"},
                                {p.rudder_lift_slope, "rudder_lift_slope"},
                                {p.stern_plane_lift_slope, "stern_plane_lift_slope"},
                                {p.kt0, "kt0"}, {p.kq0, "kq0"}, {p.kt_max, "kt_max"}, {p.kq_max, "kq_max"}};
   for (const NamedValue& f : finite) {
-    require(std::isfinite(f.value), f.name, "must be finite");
+    requireRemusParam(std::isfinite(f.value), f.name, "must be finite");
   }
-  require(p.thrust_deduction < 1.0, "thrust_deduction", "must be < 1");
-  require(p.diameter_m < p.length_m, "diameter_m", "must be smaller than length_m (prolate hull)");
-  require(p.cg_body_m.allFinite(), "cg_body_m", "must be finite");
-  require(p.cb_body_m.allFinite(), "cb_body_m", "must be finite");
-  require(p.cg_body_m.z() > p.cb_body_m.z(), "cg_body_m",
+  requireRemusParam(p.thrust_deduction < 1.0, "thrust_deduction", "must be < 1");
+  requireRemusParam(p.diameter_m < p.length_m, "diameter_m", "must be smaller than length_m (prolate hull)");
+  requireRemusParam(p.cg_body_m.allFinite(), "cg_body_m", "must be finite");
+  requireRemusParam(p.cb_body_m.allFinite(), "cb_body_m", "must be finite");
+  requireRemusParam(p.cg_body_m.z() > p.cb_body_m.z(), "cg_body_m",
           "z must exceed cb_body_m z (metacentric height > 0)");
 }
 

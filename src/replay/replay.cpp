@@ -9,14 +9,12 @@
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
 
+#include "../detail/checks.hpp"
+
 namespace auvlos::sim {
 namespace {
 
-void require(Status s, const char* what) {
-  if (s != Status::kOk) {
-    throw std::invalid_argument(std::string(what) + ": " + toString(s));
-  }
-}
+using detail::requireOk;
 
 /// Replay CSV columns: guidance always, commands when the controller inputs are logged.
 constexpr const char* kGuidanceColumns[] = {"t_s",   "psi_d_rad", "theta_d_rad", "u_d_mps", "segment", "x_e_m",
@@ -38,8 +36,8 @@ Replayer::Replayer(const Scenario& s)
   PathFollowerParams<double> p;
   p.guidance = losParams(s);
   p.control = autopilotParams(s);
-  require(follower_->setParams(p), "guidance or control parameters");
-  require(follower_->setPath(replayPath(s)), "guidance path");
+  requireOk(follower_->setParams(p), "guidance or control parameters");
+  requireOk(follower_->setPath(replayPath(s)), "guidance path");
 }
 
 double Replayer::intervalTo(double t_s) const {

@@ -14,6 +14,8 @@
 #include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/plant/plant.hpp"
 
+#include "../detail/checks.hpp"
+
 namespace auvlos::sim {
 
 const char* toString(MissionStatus s) noexcept {
@@ -36,11 +38,7 @@ namespace {
 using Path = SimPath;
 using Follower = PathFollower<double, kSimMaxWaypoints>;
 
-void require(Status s, const char* what) {
-  if (s != Status::kOk) {
-    throw std::invalid_argument(std::string(what) + ": " + toString(s));
-  }
-}
+using detail::requireOk;
 
 /// Plan around the obstacles; the outcome's mission status on failure.
 MissionStatus planPathFor(const Scenario& s, Path& path) {
@@ -48,10 +46,10 @@ MissionStatus planPathFor(const Scenario& s, Path& path) {
     throw std::invalid_argument("planner.obstacles: at most " + std::to_string(kSimMaxObstacles));
   }
   PotentialField<double, kSimMaxObstacles> field;
-  require(field.setParams(potentialFieldParams(s)), "planner field parameters");
-  require(field.setGoal(s.planner.goal_ned_m), "planner.goal_ned_m");
+  requireOk(field.setParams(potentialFieldParams(s)), "planner field parameters");
+  requireOk(field.setGoal(s.planner.goal_ned_m), "planner.goal_ned_m");
   for (const auto& ob : s.planner.obstacles) {
-    require(field.addObstacle(ob.center_ned_m, ob.radius_m), "planner.obstacles");
+    requireOk(field.addObstacle(ob.center_ned_m, ob.radius_m), "planner.obstacles");
   }
   const Vec3<double> start = s.planner.has_start ? s.planner.start_ned_m : s.initial.pos_ned_m;
   const FieldPlanResult<double> r = planPath(field, start, plannerParams(s), path);
@@ -82,23 +80,23 @@ class TickSource {
       const auto& f = s.path_field;
       const Vec3<double> origin(f.origin_ned_m.x(), f.origin_ned_m.y(), f.depth_m);
       if (f.shape == FieldShape::kLine) {
-        require(line_.setParams(lineFieldParams(s)), "path_field parameters");
-        require(line_.setLine(origin, f.course_rad), "path_field line");
+        requireOk(line_.setParams(lineFieldParams(s)), "path_field parameters");
+        requireOk(line_.setLine(origin, f.course_rad), "path_field line");
       } else {
-        require(orbit_.setParams(orbitFieldParams(s)), "path_field parameters");
-        require(orbit_.setOrbit(origin, f.radius_m,
+        requireOk(orbit_.setParams(orbitFieldParams(s)), "path_field parameters");
+        requireOk(orbit_.setOrbit(origin, f.radius_m,
                                 f.clockwise ? OrbitDirection::kClockwise : OrbitDirection::kCounterClockwise),
                 "path_field orbit");
       }
-      require(autopilot_.setParams(autopilotParams(s)), "control parameters");
+      requireOk(autopilot_.setParams(autopilotParams(s)), "control parameters");
       return;
     }
     follower_ = std::make_unique<Follower>();  // large: on the heap
     PathFollowerParams<double> p;
     p.guidance = losParams(s);
     p.control = autopilotParams(s);
-    require(follower_->setParams(p), "guidance or control parameters");
-    require(follower_->setPath(path), "guidance path");
+    requireOk(follower_->setParams(p), "guidance or control parameters");
+    requireOk(follower_->setPath(path), "guidance path");
   }
 
   /// @param sway_mps body-y velocity over ground, for the fields' course-to-heading conversion [m/s]
@@ -247,7 +245,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   TickSource tick(s, path);
   NavFaultInjector nav_source(s.navigation, s.sim.seed);
   NavMonitor<double> nav_monitor;
-  require(nav_monitor.setParams(s.navigation.monitor), "navigation.monitor");
+  requireOk(nav_monitor.setParams(s.navigation.monitor), "navigation.monitor");
 
   const double dt = s.sim.dt_s;
   const auto steps_per_log = static_cast<long>(std::max(1.0, std::round(1.0 / (s.sim.log_rate_hz * dt))));

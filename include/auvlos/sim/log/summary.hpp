@@ -63,6 +63,8 @@ struct Summary {
 
 /// A string as a JSON string literal: quoted, with quote, backslash and control characters escaped.
 std::string jsonQuoted(const std::string& v);
+/// A number as JSON: shortest round-trip text, `null` for NaN and infinities.
+std::string jsonNumber(double v);
 
 /// The summary as a JSON object (one key per line, non-finite numbers as null).
 std::string toJson(const Summary& s);
