@@ -22,13 +22,15 @@ foreach(area IN LISTS AUVLOS_TEST_AREAS)
     continue()
   endif()
   set(libs "")
+  set(unity "")
   if(area STREQUAL "sim")
     if(NOT TARGET auvlos::sim)
       continue()
     endif()
     set(libs auvlos::sim)
+    set(unity NO_UNITY)  # its files keep same-named local helpers
   endif()
-  auvlos_add_catch_test(test_${area} SOURCES ${sources} LIBS ${libs})
+  auvlos_add_catch_test(test_${area} SOURCES ${sources} LIBS ${libs} ${unity})
 endforeach()
 
 # Every public header compiles on its own. Core headers are compiled the way firmware

@@ -9,6 +9,9 @@
 
 namespace guidance_test {
 
+/// π in double, for expected values.
+inline constexpr double kPiD = auvlos::kPi<double>;
+
 template <class T>
 using Vec3 = auvlos::Vec3<T>;
 

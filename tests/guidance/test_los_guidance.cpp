@@ -20,8 +20,9 @@ using guidance_test::v3;
 template class auvlos::LosGuidance<float, 8>;
 template class auvlos::LosGuidance<double, 8>;
 
+using guidance_test::kPiD;
+
 namespace {
-constexpr double kPiD = auvlos::kPi<double>;
 
 // North 100 m, then east 100 m, level at 0 m depth.
 template <class T>

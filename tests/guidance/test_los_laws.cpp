@@ -8,13 +8,12 @@
 #include "auvlos/guidance/monitor.hpp"
 #include "auvlos/guidance/projection.hpp"
 #include "auvlos/guidance/switching.hpp"
+#include "guidance_support.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
-namespace {
-constexpr double kPiD = auvlos::kPi<double>;
-}
+using guidance_test::kPiD;
 
 TEMPLATE_TEST_CASE("plain LOS turns to port of a starboard offset and pitches up below the path", "[guidance][laws]",
                    float, double) {
