@@ -100,9 +100,15 @@ stage_firmware() {
     say "no firmware toolchains (cmake/toolchains/): skipped"
     return 0
   fi
-  local preset
+  local preset host_table=(-DAUVLOS_FW_HOST_TABLE=)
+  # The host side of the host-vs-target table: the release tree's program, brought up to date,
+  # instead of a sub-build per target.
+  if [ -f "$BUILD_ROOT/release/CMakeCache.txt" ] &&
+     cmake --build "$BUILD_ROOT/release" -j"$JOBS" --target fw_table_host >/dev/null 2>&1; then
+    host_table=(-DAUVLOS_FW_HOST_TABLE="$(cd "$BUILD_ROOT/release" && pwd)/apps/firmware/host/fw_table_host")
+  fi
   for preset in fw-m4 fw-m7; do
-    configure "$preset"
+    configure "$preset" "${host_table[@]}"
     build "$preset"
     run_ctest "$BUILD_ROOT/$preset"
   done

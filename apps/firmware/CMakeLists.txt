@@ -52,18 +52,19 @@ target_link_libraries(fw_core_${fw} PRIVATE auvlos::core)
 auvlos_fw_compile(fw_core_${fw})
 target_compile_options(fw_core_${fw} PRIVATE -fstack-usage)
 
-# Every core header compiles for this target with the warning set and -Werror.
+# Every core header compiles for this target with the warning set and -Werror: one translation
+# unit that includes them all (that each one also compiles on its own is the host build's
+# header check, tests/CMakeLists.txt).
 file(GLOB_RECURSE fw_core_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/auvlos/*.hpp)
 list(FILTER fw_core_headers EXCLUDE REGEX "^auvlos/sim/")
-set(fw_header_tus "")
+set(fw_header_includes "")
 foreach(header IN LISTS fw_core_headers)
-  string(MAKE_C_IDENTIFIER "${header}" id)
-  set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
-  file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${header}\"\n")
-  list(APPEND fw_header_tus ${tu})
+  string(APPEND fw_header_includes "#include \"${header}\"\n")
 endforeach()
-add_library(fw_header_check_${fw} OBJECT ${fw_header_tus})
+set(fw_header_tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/all_core_headers.cpp)
+file(CONFIGURE OUTPUT ${fw_header_tu} CONTENT "${fw_header_includes}")
+add_library(fw_header_check_${fw} OBJECT ${fw_header_tu})
 target_link_libraries(fw_header_check_${fw} PRIVATE auvlos::core)
 target_compile_options(fw_header_check_${fw} PRIVATE ${AUVLOS_FW_OPTIMIZATION} ${AUVLOS_WARNING_FLAGS}
                        -Werror)
@@ -83,17 +84,27 @@ set_target_properties(fw_example_c_${fw} PROPERTIES C_STANDARD 99 C_STANDARD_REQ
 target_link_options(fw_heap_canary_${fw} PRIVATE --specs=nosys.specs)
 add_custom_target(fw_${fw} ALL DEPENDS fw_core_${fw} fw_header_check_${fw})
 
-# The host table program, built with the host compiler by a small sub-build so that ctest in
-# this directory can compare host and target without a second build tree.
-set(fw_host_dir ${CMAKE_CURRENT_BINARY_DIR}/host-table)
-ExternalProject_Add(fw_host_table
-  SOURCE_DIR ${fw_dir}/host
-  BINARY_DIR ${fw_host_dir}
-  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DAUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-  INSTALL_COMMAND ""
-  BUILD_ALWAYS ON
-  USES_TERMINAL_BUILD ON)
-set(fw_host_exe ${fw_host_dir}/fw_table_host)
+# The host table program: the one of a host build when AUVLOS_FW_HOST_TABLE names it (cmake/check.sh
+# passes the release tree's), else built here with the host compiler by a small sub-build, so
+# that ctest in this directory can compare host and target without a second build tree.
+set(AUVLOS_FW_HOST_TABLE "" CACHE FILEPATH
+    "A built fw_table_host of a host build (apps/firmware/host) to compare with; empty: build one here")
+if(AUVLOS_FW_HOST_TABLE)
+  if(NOT EXISTS ${AUVLOS_FW_HOST_TABLE})
+    message(FATAL_ERROR "AUVLOS_FW_HOST_TABLE=${AUVLOS_FW_HOST_TABLE}: no such file")
+  endif()
+  set(fw_host_exe ${AUVLOS_FW_HOST_TABLE})
+else()
+  set(fw_host_dir ${CMAKE_CURRENT_BINARY_DIR}/host-table)
+  ExternalProject_Add(fw_host_table
+    SOURCE_DIR ${fw_dir}/host
+    BINARY_DIR ${fw_host_dir}
+    CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DAUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    USES_TERMINAL_BUILD ON)
+  set(fw_host_exe ${fw_host_dir}/fw_table_host)
+endif()
 
 # --- tests (ctest in this build directory) ---------------------------------------------------
 enable_testing()
