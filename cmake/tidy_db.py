@@ -23,6 +23,8 @@ def main(source, build, out):
         if "/header_check/" in path:
             kind = "sim" if "header_check_sim" in entry["command"] else "core"
             groups.setdefault(kind, []).append(entry)
+        elif "/Unity/" in path:
+            continue  # a test executable's unity TU (tests are left out, see above)
         elif not os.path.relpath(path, source).startswith("tests" + os.sep):
             kept.append(entry)
     for kind, entries in sorted(groups.items()):
