@@ -148,37 +148,61 @@ stage_static() {
 
 # Each libFuzzer target (tests/fuzz, docs/fuzzing.md), built in the sanitizer tree (the asan
 # preset is clang with ASan and UBSan and builds the fuzzers too, so after the asan stage this
-# builds nothing), run for AUVLOS_FUZZ_SECONDS (default 20) on a copy of its seed corpus in the
-# build tree (the repository's corpus is never written); any crash, sanitizer report or
-# invariant trap fails. The corpus replays themselves run under ctest in the release and asan stages.
+# builds nothing), fuzzed on a copy of its seed corpus in the build tree (the repository's
+# corpus is never written); any crash, sanitizer report or invariant trap fails. The targets
+# run side by side (libFuzzer uses one core each).
+# By default each target tries a fixed number of inputs (about 15 s each here) from a fixed
+# seed (AUVLOS_FUZZ_SEED, default 1): the stage's length does not depend on the machine, and
+# the mutations start the same way every time (libFuzzer's corpus scheduling also weighs
+# execution times, so two runs still try somewhat different inputs; a red stage is a real
+# finding, with its reproducer in the artifacts folder it names). AUVLOS_FUZZ_SECONDS=N fuzzes
+# each target for N seconds instead, with a random seed unless AUVLOS_FUZZ_SEED is set.
+# The corpus replays themselves run under ctest in the release and asan stages.
 stage_fuzz() {
   if [ ! -f tests/fuzz/CMakeLists.txt ]; then
     say "no fuzz targets (tests/fuzz/): skipped"
     return 0
   fi
   command -v clang++ >/dev/null || fail "clang++ not found (Debian packages clang, libclang-rt-14-dev)"
-  local seconds=${AUVLOS_FUZZ_SECONDS:-20}
-  local targets=(fuzz_scenario_loader fuzz_guidance_tick fuzz_field_planner)
+  # target:inputs of the repeatable run
+  local plan=(fuzz_scenario_loader:60000 fuzz_guidance_tick:8000 fuzz_field_planner:10000)
   local dir="$BUILD_ROOT/asan"
   [ -f "$dir/CMakeCache.txt" ] || configure asan -DAUVLOS_WERROR=ON
+  local targets=("${plan[@]%%:*}")
   cmake --build "$dir" -j"$JOBS" --target "${targets[@]}" || fail "build of the fuzz targets"
-  local t work log rc
-  for t in "${targets[@]}"; do
+  local entry t runs work mode_args pids=()
+  for entry in "${plan[@]}"; do
+    t=${entry%%:*}
+    runs=${entry##*:}
     work="$dir/fuzz-run/$t"
     rm -rf "$work"
     mkdir -p "$work/corpus" "$work/artifacts"
     cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
-    log="$work/fuzz.log"
-    rc=0
-    "$dir/tests/fuzz/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=25 \
-      -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" >"$log" 2>&1 || rc=$?
-    if [ "$rc" -ne 0 ]; then
-      grep -E -A30 'ERROR|invariant|finding|runtime error' "$log" | head -n 60 || tail -n 40 "$log"
-      fail "$t: exit $rc after fuzzing (log: $log, reproducer in $work/artifacts/)"
+    if [ -n "${AUVLOS_FUZZ_SECONDS:-}" ]; then
+      mode_args=(-max_total_time="$AUVLOS_FUZZ_SECONDS" -seed="${AUVLOS_FUZZ_SEED:-0}")
+    else
+      mode_args=(-runs="$runs" -seed="${AUVLOS_FUZZ_SEED:-1}" -max_total_time=300)
     fi
-    say "$t: $(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}') runs in ${seconds} s," \
-        "$(grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -n 1 | grep -o 'cov: [0-9]*' || echo 'cov: ?'), no crash"
+    "$dir/tests/fuzz/$t" "${mode_args[@]}" -rss_limit_mb=2048 -timeout=25 -print_final_stats=1 \
+      -artifact_prefix="$work/artifacts/" "$work/corpus" >"$work/fuzz.log" 2>&1 &
+    pids+=($!)
   done
+  local k rc failed=""
+  for k in "${!targets[@]}"; do
+    t=${targets[$k]}
+    work="$dir/fuzz-run/$t"
+    rc=0
+    wait "${pids[$k]}" || rc=$?
+    if [ "$rc" -ne 0 ]; then
+      grep -E -A30 'ERROR|invariant|finding|runtime error' "$work/fuzz.log" | head -n 60 || tail -n 40 "$work/fuzz.log"
+      say "$t: exit $rc after fuzzing (log: $work/fuzz.log, reproducer in $work/artifacts/)"
+      failed+=" $t"
+      continue
+    fi
+    say "$t: $(grep -o 'Done [0-9]* runs in [0-9]* second' "$work/fuzz.log" | tail -n 1 | sed 's/Done //; s/ second/ s/')," \
+        "$(grep -E '^#[0-9]+.*(DONE|cov:)' "$work/fuzz.log" | tail -n 1 | grep -o 'cov: [0-9]*' || echo 'cov: ?'), no crash"
+  done
+  [ -z "$failed" ] || fail "fuzzing found problems in:$failed"
 }
 
 # --- main ------------------------------------------------------------------------------------
