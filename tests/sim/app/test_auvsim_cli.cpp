@@ -9,49 +9,23 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "sim/sim_test_support.hpp"
+
 #ifndef AUVSIM_EXE
 #error "AUVSIM_EXE (path of the built auvsim) is set by tests/sim_scenarios/CMakeLists.txt"
 #endif
 
+using sim_test::readAll;
+using sim_test::sourceDir;
+using Run = sim_test::CommandRun;
+
 namespace {
 
-std::string sourceDir() {
-  const char* dir = std::getenv("AUVLOS_SOURCE_DIR");
-  REQUIRE(dir != nullptr);
-  return dir;
-}
-
-struct Run {
-  int exit_code{-1};
-  std::string err;
-};
-
 Run auvsim(const std::string& args) {
-  const std::string err_file = "/tmp/auvsim_cli_" + std::to_string(::getpid()) + ".err";
-  const std::string cmd = std::string(AUVSIM_EXE) + " " + args + " --quiet --no-plots 2> " + err_file;
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  std::remove(err_file.c_str());
-  return r;
+  return sim_test::runCaptured(std::string(AUVSIM_EXE) + " " + args + " --quiet --no-plots", "auvsim_cli");
 }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string freshDir(const char* stem) {
-  const std::string dir = "/tmp/auvsim_cli_" + std::string(stem) + "_" + std::to_string(::getpid());
-  REQUIRE(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()) == 0);
-  return dir;
-}
+std::string freshDir(const char* stem) { return sim_test::freshDir(std::string("auvsim_cli_") + stem); }
 
 }  // namespace
 

@@ -10,18 +10,14 @@
 
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/summary.hpp"
+#include "sim/sim_test_support.hpp"
 
 using auvlos::sim::CsvLog;
 using auvlos::sim::TickSample;
 
 namespace {
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using sim_test::readAll;
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 

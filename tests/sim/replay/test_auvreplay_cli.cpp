@@ -16,46 +16,19 @@
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"
+#include "sim/sim_test_support.hpp"
+
+using sim_test::readAll;
+using sim_test::sourceDir;
+using Run = sim_test::CommandRun;
 
 namespace {
 
-std::string sourceDir() {
-  const char* dir = std::getenv("AUVLOS_SOURCE_DIR");
-  REQUIRE(dir != nullptr);
-  return dir;
-}
-
-struct Run {
-  int exit_code{-1};
-  std::string out;
-  std::string err;
-};
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 Run auvreplay(const std::string& args) {
-  const std::string stem = "/tmp/auvreplay_cli_" + std::to_string(::getpid());
-  const std::string cmd = std::string(AUVREPLAY_EXE) + " " + args + " > " + stem + ".out 2> " + stem + ".err";
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readAll(stem + ".out");
-  r.err = readAll(stem + ".err");
-  std::remove((stem + ".out").c_str());
-  std::remove((stem + ".err").c_str());
-  return r;
+  return sim_test::runCaptured(std::string(AUVREPLAY_EXE) + " " + args, "auvreplay_cli");
 }
 
-std::string freshDir(const char* stem) {
-  const std::string dir = "/tmp/auvreplay_cli_" + std::string(stem) + "_" + std::to_string(::getpid());
-  REQUIRE(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()) == 0);
-  return dir;
-}
+std::string freshDir(const char* stem) { return sim_test::freshDir(std::string("auvreplay_cli_") + stem); }
 
 std::size_t lineCount(const std::string& text) {
   std::size_t n = 0;

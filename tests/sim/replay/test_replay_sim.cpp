@@ -13,16 +13,13 @@
 #include "auvlos/sim/replay/replay.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"
+#include "sim/sim_test_support.hpp"
 
 namespace {
 
 using namespace auvlos::sim;
 
-std::string sourceDir() {
-  const char* dir = std::getenv("AUVLOS_SOURCE_DIR");
-  REQUIRE(dir != nullptr);
-  return dir;
-}
+using sim_test::sourceDir;
 
 /// Every sample the simulator logs.
 class Capture : public Observer {

@@ -11,6 +11,7 @@
 
 #include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
+#include "sim/sim_test_support.hpp"
 
 using auvlos::sim::loadScenario;
 using auvlos::sim::loadScenarioFromString;
@@ -24,11 +25,7 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-std::string sourceDir() {
-  const char* dir = std::getenv("AUVLOS_SOURCE_DIR");
-  REQUIRE(dir != nullptr);
-  return dir;
-}
+using sim_test::sourceDir;
 
 /// The message of the ScenarioError thrown by loading `text`, or "" when it loads.
 std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
