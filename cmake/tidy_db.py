@@ -38,7 +38,7 @@ def main(source, build, out):
     with open(os.path.join(build, "compile_commands.json")) as f:
         db = json.load(f)
     os.makedirs(out, exist_ok=True)
-    kept, groups = [], {}
+    kept, groups, header_tus = [], {}, set()
     for entry in db:
         path = entry["file"]
         if "/header_check/" in path:
@@ -62,11 +62,11 @@ def main(source, build, out):
         command = first["command"].replace(first["file"], tu)
         command = re.sub(r" -o \S+", " -o %s.o" % tu, command)
         kept.append({"directory": first["directory"], "command": command, "file": tu})
+        header_tus.add(tu)
     times = compile_times(build)
     # The header TUs have no build time of their own: they cost about what their biggest
     # header check costs, so they go by the longest of those.
     header_time = max([times.get(object_of(e), 0) for g in groups.values() for e in g] or [0])
-    header_tus = {e["file"] for e in kept[-len(groups):]} if groups else set()
 
     def cost(entry):
         return times.get(object_of(entry), header_time if entry["file"] in header_tus else 0)
