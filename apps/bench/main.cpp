@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "auvlos/control/heading_smc.hpp"
 #include "auvlos/control/pitch_smc.hpp"
 #include "auvlos/field/landmark_field.hpp"
@@ -67,8 +67,8 @@ auvlos::WaypointPath<T, kMaxWaypoints> threeWpPath() {
 }
 
 template <class T>
-auvlos::PathFollowerParams<T> followerParams() {
-  auvlos::PathFollowerParams<T> p;
+auvlos::MissionParams<T> followerParams() {
+  auvlos::MissionParams<T> p;
   p.guidance.lookahead_h_m = T(15);
   p.guidance.lookahead_v_m = T(15);
   return p;
@@ -100,9 +100,9 @@ sim::PlantState startState() {
 
 /// The closed loop: guidance-and-control tick on the plant's state, then one RK4 step.
 struct ClosedLoop {
-  auvlos::PathFollower<double, kMaxWaypoints> follower{};
+  auvlos::Mission<double, kMaxWaypoints> follower{};
   sim::Plant plant{sim::makeRemus100()};
-  auvlos::PathFollowerOutput<double> out{};  // last tick's output
+  auvlos::MissionOutput<double> out{};  // last tick's output
   bool failed{false};                        // a setup or plant call was refused
 
   ClosedLoop() {
@@ -299,10 +299,10 @@ BENCHMARK_TEMPLATE(BM_Smc, double, PitchAxis)->Name("PitchSmc/double");
 
 template <class T>
 void BM_FullTick(benchmark::State& state) {
-  auvlos::PathFollower<T, kMaxWaypoints> follower;
+  auvlos::Mission<T, kMaxWaypoints> follower;
   if (follower.setParams(followerParams<T>()) != auvlos::Status::kOk ||
       follower.setPath(threeWpPath<T>()) != auvlos::Status::kOk) {
-    state.SkipWithError("PathFollower setup refused");
+    state.SkipWithError("Mission setup refused");
     return;
   }
   const auto& navs = flightNav<T>();

@@ -3,7 +3,7 @@
 # makes the figure smaller, raise it only with a reason in the commit message.
 # Set about 10 % above the figures measured at -O2 (README.md in this folder has the figures,
 # the goals and the commands). .data and .bss of the core are 0 by design: no global state.
-# The core object is the whole PathFollower tick, LQR heading design (DARE) and depth hold
+# The core object is the whole Mission tick, LQR heading design (DARE) and depth hold
 # included, since the images select the laws at run time through the parameters.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
       }
     }
     std::ostream& info = opt.out.empty() ? std::cerr : std::cout;
-    info << "auvreplay: " << rows.size() << " rows from " << opt.navlog << ", law " << toString(scenario.guidance.law);
+    info << "auvreplay: " << rows.size() << " rows from " << opt.navlog << ", law " << toString(scenario.mission.guidance.horizontal.law);
     for (const auto& [status, count] : held) {
       info << ", " << count << " held (" << status << ")";
     }

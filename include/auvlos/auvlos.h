@@ -1,8 +1,9 @@
 /*
  * auvlos C API: the whole guidance-and-control tick of auvlos (3-D LOS guidance with
  * waypoint switching, heading and pitch/depth control, speed control) for firmware written
- * in C99. It wraps the C++ core's `auvlos::PathFollower` (include/auvlos/autopilot/
- * path_follower.hpp) in the static library auvlos::c; see docs/c-api.md.
+ * in C99. It wraps the C++ core's `auvlos::Mission` (include/auvlos/mission/mission.hpp:
+ * navigation check, LOS guidance or a line/orbit vector field, autopilot) in the static
+ * library auvlos::c; see docs/c-api.md.
  *
  *  - Caller-provided storage: one auvlos_state_t (a fixed-size, suitably aligned block, on
  *    the stack or static); nothing is allocated, nothing is global, no exceptions.
@@ -37,14 +38,14 @@ typedef double auvlos_real_t;
 #endif
 
 /** Version of this interface (changes when a struct or a function changes). */
-#define AUVLOS_C_API_VERSION 1
+#define AUVLOS_C_API_VERSION 2
 /** Waypoint capacity of a state. */
 #define AUVLOS_MAX_WAYPOINTS 16
 /** Bytes of an auvlos_state_t (the library checks at compile time that its object fits). */
 #ifdef AUVLOS_C_USE_FLOAT
-#define AUVLOS_STATE_SIZE 2048
+#define AUVLOS_STATE_SIZE 3072
 #else
-#define AUVLOS_STATE_SIZE 4096
+#define AUVLOS_STATE_SIZE 6144
 #endif
 
 /** Storage of one path follower. Opaque: only the library reads or writes it. The union
@@ -166,6 +167,19 @@ typedef struct auvlos_params {
   auvlos_real_t speed_kp_rpm_per_mps;            /**< proportional gain, >= 0 [rpm/(m/s)] */
   auvlos_real_t speed_ki_rpm_per_m;              /**< integral gain, >= 0 [rpm/m] */
   auvlos_real_t rpm_limit;                       /**< |propeller| limit, > 0 [rpm] */
+  /* navigation-health check (auvlos::NavMonitor) */
+  auvlos_real_t nav_max_speed_mps;               /**< fastest credible ground speed, > 0 [m/s] */
+  auvlos_real_t nav_jump_margin_m;               /**< noise allowed on top of max speed * age, >= 0 [m] */
+  auvlos_real_t nav_still_tolerance_m;           /**< a fix this close to the last is not new, >= 0 [m] */
+  auvlos_real_t nav_min_moving_speed_mps;        /**< below this surge a still fix is not stale, >= 0 [m/s] */
+  auvlos_real_t nav_stale_time_s;                /**< a fix older than this is stale, > 0 [s] */
+  uint32_t nav_confirm_samples;                  /**< consistent fixes that accept a jump, [1, 65535] */
+  /* vector-field missions (auvlos_start_line, auvlos_start_orbit) */
+  auvlos_real_t line_approach_angle_rad;         /**< chi_inf, in (0, pi/2] [rad] */
+  auvlos_real_t line_gain_per_m;                 /**< k of the line field, > 0 [1/m] */
+  auvlos_real_t orbit_gain;                      /**< k of the orbit field, > 0 [-] */
+  auvlos_real_t field_lookahead_v_m;             /**< depth LOS look-ahead of both fields, > 0 [m] */
+  auvlos_real_t field_max_pitch_rad;             /**< depth LOS pitch limit of both fields, in (0, pi/2) [rad] */
 } auvlos_params_t;
 
 /** Navigation state of one tick. */
@@ -177,7 +191,24 @@ typedef struct auvlos_nav {
   auvlos_real_t surge_mps;                /**< u, body-x speed [m/s] */
   auvlos_real_t pitch_rate_radps;         /**< q [rad/s] */
   auvlos_real_t yaw_rate_radps;           /**< r [rad/s] */
+  auvlos_real_t sway_mps;                 /**< v, body-y speed over ground, > 0 starboard [m/s] (fields' crab angle) */
 } auvlos_nav_t;
+
+/** Health of a navigation sample (auvlos::NavHealth). */
+typedef enum auvlos_nav_health {
+  AUVLOS_NAV_OK = 0,            /**< a new, plausible fix */
+  AUVLOS_NAV_NON_FINITE = 1,    /**< a NaN/inf field: the tick held its command */
+  AUVLOS_NAV_STALE = 2,         /**< no new fix for longer than nav_stale_time_s: dead-reckoned */
+  AUVLOS_NAV_JUMP = 3,          /**< the fix jumped farther than the vehicle can travel: dead-reckoned */
+  AUVLOS_NAV_JUMP_ACCEPTED = 4  /**< a jumped track was confirmed and is used from now on */
+} auvlos_nav_health_t;
+
+/** What the tick did with the sample (auvlos::NavAction). */
+typedef enum auvlos_nav_action {
+  AUVLOS_NAV_USE = 0,          /**< the sample as it is */
+  AUVLOS_NAV_DEAD_RECKON = 1,  /**< the sample with a dead-reckoned position */
+  AUVLOS_NAV_HOLD = 2          /**< not used: the last valid command is held */
+} auvlos_nav_action_t;
 
 /** Commands and diagnostics of one tick. Every value is finite. */
 typedef struct auvlos_output {
@@ -200,6 +231,9 @@ typedef struct auvlos_output {
   uint8_t diverged;                    /**< 1: track error too large or no progress, too long */
   uint8_t saturated;                   /**< bit 0 rudder, bit 1 stern plane, bit 2 propeller */
   auvlos_status_t status;              /**< AUVLOS_OK, AUVLOS_FINISHED, or why it is held */
+  auvlos_nav_health_t nav_health;      /**< health of this tick's navigation sample */
+  auvlos_nav_action_t nav_action;      /**< what the tick did with it */
+  auvlos_real_t nav_fix_age_s;         /**< time since the last accepted position fix [s] */
 } auvlos_output_t;
 
 /** Internal: use auvlos_init. Checks that the caller's state and scalar match the library. */
@@ -235,6 +269,23 @@ auvlos_status_t auvlos_add_waypoint(auvlos_state_t* state, auvlos_real_t north_m
  *  (a leg not longer than the switch radius), AUVLOS_NOT_INITIALIZED; on error the previous
  *  path, if any, is still followed. */
 auvlos_status_t auvlos_start(auvlos_state_t* state);
+
+/** Follow a straight line by its vector field instead of waypoints (controllers restarted).
+ *  The line passes through (north_m, east_m) at course course_rad (clockwise from north) and
+ *  depth down_m; the mission finishes after length_m flown (> 0). In the output, along_track_m
+ *  is the distance flown, cross_track_m the line's cross-track error (> 0 starboard).
+ *  @return AUVLOS_OK, AUVLOS_NON_FINITE_INPUT, AUVLOS_INVALID_PARAMETER, AUVLOS_NOT_INITIALIZED;
+ *  on error the previous path or field is still followed. */
+auvlos_status_t auvlos_start_line(auvlos_state_t* state, auvlos_real_t north_m, auvlos_real_t east_m,
+                                  auvlos_real_t down_m, auvlos_real_t course_rad, auvlos_real_t length_m);
+
+/** Follow a circle of radius_m (> 0) around (north_m, east_m) at depth down_m by its vector
+ *  field, clockwise seen from above when clockwise is 1 (0: counter-clockwise); finishes after
+ *  length_m flown. cross_track_m is the distance outside the circle. Returns as
+ *  auvlos_start_line (AUVLOS_INVALID_PARAMETER also for clockwise other than 0 or 1). */
+auvlos_status_t auvlos_start_orbit(auvlos_state_t* state, auvlos_real_t north_m, auvlos_real_t east_m,
+                                   auvlos_real_t down_m, auvlos_real_t radius_m, int32_t clockwise,
+                                   auvlos_real_t length_m);
 
 /** One guidance-and-control tick; call every dt_s.
  *  @param nav navigation state; @param dt_s time since the previous step, > 0 [s]

@@ -5,7 +5,6 @@
 #pragma once
 
 #include "auvlos/autopilot/autopilot.hpp"
-#include "auvlos/autopilot/path_follower.hpp"
 #include "auvlos/config.hpp"
 #include "auvlos/control/anti_windup.hpp"
 #include "auvlos/control/control.hpp"
@@ -26,7 +25,6 @@
 #include "auvlos/guidance/los_guidance.hpp"
 #include "auvlos/guidance/los_laws.hpp"
 #include "auvlos/guidance/monitor.hpp"
-#include "auvlos/guidance/nav_monitor.hpp"
 #include "auvlos/guidance/path_frame.hpp"
 #include "auvlos/guidance/projection.hpp"
 #include "auvlos/guidance/switching.hpp"
@@ -34,6 +32,9 @@
 #include "auvlos/math/finite.hpp"
 #include "auvlos/math/rotation.hpp"
 #include "auvlos/math/saturation.hpp"
+#include "auvlos/mission/mission.hpp"
+#include "auvlos/nav/nav_monitor.hpp"
+#include "auvlos/nav/nav_state.hpp"
 #include "auvlos/path/waypoint_path.hpp"
 #include "auvlos/planner/field_planner.hpp"
 #include "auvlos/status.hpp"

@@ -1,4 +1,4 @@
-// The auvlos C API (include/auvlos/auvlos.h) over the C++ core's PathFollower. Built as the
+// The auvlos C API (include/auvlos/auvlos.h) over the C++ core's Mission. Built as the
 // static library auvlos::c for the host and both firmware targets, with -fno-exceptions
 // -fno-rtti: no heap, no global mutable state, no C++ runtime symbols.
 #include "auvlos/auvlos.h"
@@ -8,7 +8,7 @@
 #include <new>
 #include <type_traits>
 
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "auvlos/path/waypoint_path.hpp"
 #include "auvlos/status.hpp"
 
@@ -16,8 +16,8 @@ namespace {
 
 using Real = auvlos_real_t;
 constexpr std::size_t kCapacity = AUVLOS_MAX_WAYPOINTS;
-using Follower = auvlos::PathFollower<Real, kCapacity>;
-using Params = auvlos::PathFollowerParams<Real>;
+using Mission = auvlos::Mission<Real, kCapacity>;
+using Params = auvlos::MissionParams<Real>;
 using Path = auvlos::WaypointPath<Real, kCapacity>;
 
 constexpr std::uint32_t kMagic = 0x61764331u;  // marks a state prepared by auvlos_init
@@ -25,7 +25,7 @@ constexpr std::uint32_t kMagic = 0x61764331u;  // marks a state prepared by auvl
 /// What lives inside an auvlos_state_t.
 struct CState {
   std::uint32_t magic{kMagic};  ///< kMagic once initialised
-  Follower follower{};          ///< the guidance-and-control tick
+  Mission mission{};            ///< the guidance-and-control tick
   Path pending{};               ///< waypoints added since the last clear [m], [m/s]
 };
 
@@ -59,6 +59,8 @@ static_assert(AUVLOS_SWITCH_ACCEPTANCE_SPHERE == static_cast<int>(auvlos::Switch
 static_assert(AUVLOS_HEADING_LQR == static_cast<int>(auvlos::HeadingLaw::kLqr), "auvlos: HeadingLaw");
 static_assert(AUVLOS_VERTICAL_CONTROL_DEPTH == static_cast<int>(auvlos::VerticalControl::kDepth),
               "auvlos: VerticalControl");
+static_assert(AUVLOS_NAV_JUMP_ACCEPTED == static_cast<int>(auvlos::NavHealth::kJumpAccepted), "auvlos: NavHealth");
+static_assert(AUVLOS_NAV_HOLD == static_cast<int>(auvlos::NavAction::kHold), "auvlos: NavAction");
 
 auvlos_status_t toC(auvlos::Status s) noexcept { return static_cast<auvlos_status_t>(s); }
 
@@ -123,6 +125,17 @@ void forEachReal(C& c, Params& p, F&& f) noexcept {
   f(c.speed_kp_rpm_per_mps, a.speed.kp_rpm_per_mps);
   f(c.speed_ki_rpm_per_m, a.speed.ki_rpm_per_m);
   f(c.rpm_limit, a.speed.rpm_limit);
+  auto& n = p.navigation;
+  f(c.nav_max_speed_mps, n.max_speed_mps);
+  f(c.nav_jump_margin_m, n.jump_margin_m);
+  f(c.nav_still_tolerance_m, n.still_tolerance_m);
+  f(c.nav_min_moving_speed_mps, n.min_moving_speed_mps);
+  f(c.nav_stale_time_s, n.stale_time_s);
+  f(c.line_approach_angle_rad, p.line.approach_angle_rad);
+  f(c.line_gain_per_m, p.line.gain_per_m);
+  f(c.orbit_gain, p.orbit.gain);
+  f(c.field_lookahead_v_m, p.line.vertical.lookahead_m);
+  f(c.field_max_pitch_rad, p.line.vertical.max_pitch_rad);
 }
 
 /// The integer a C caller stored in an enum object. C lets that be any int; reading an
@@ -161,6 +174,11 @@ bool toCpp(const auvlos_params_t& c, Params& p) noexcept {
   if (!enums_ok || (c.smc_tanh_boundary_layer != 0 && c.smc_tanh_boundary_layer != 1)) {
     return false;
   }
+  if (c.nav_confirm_samples < 1 || c.nav_confirm_samples > 65535) {
+    return false;
+  }
+  p.navigation.confirm_samples = static_cast<std::uint16_t>(c.nav_confirm_samples);
+  p.orbit.vertical = p.line.vertical;  // one depth LOS for both fields
   const auvlos::BoundaryLayer layer =
       c.smc_tanh_boundary_layer == 1 ? auvlos::BoundaryLayer::kTanh : auvlos::BoundaryLayer::kSat;
   a.heading_smc.boundary_layer = layer;
@@ -173,7 +191,7 @@ bool toCpp(const auvlos_params_t& c, Params& p) noexcept {
   return true;
 }
 
-void toC(const auvlos::PathFollowerOutput<Real>& o, auvlos_output_t& out) noexcept {
+void toC(const auvlos::MissionOutput<Real>& o, auvlos_output_t& out) noexcept {
   const auvlos::LosOutput<Real>& g = o.guidance;
   const auvlos::ActuatorCommand<Real>& c = o.command;
   out.heading_cmd_rad = g.heading_rad;
@@ -197,6 +215,9 @@ void toC(const auvlos::PathFollowerOutput<Real>& o, auvlos_output_t& out) noexce
                                             (c.stern_plane_saturated ? 2u : 0u) |
                                             (c.rpm_saturated ? 4u : 0u));
   out.status = toC(o.status);
+  out.nav_health = static_cast<auvlos_nav_health_t>(o.navigation.health);
+  out.nav_action = static_cast<auvlos_nav_action_t>(o.navigation.action);
+  out.nav_fix_age_s = o.navigation.fix_age_s;
 }
 
 }  // namespace
@@ -209,7 +230,7 @@ auvlos_status_t auvlos_init_checked(auvlos_state_t* state, size_t state_size, si
   }
   void* const storage = state->bytes;
   CState* self = new (storage) CState();
-  return toC(self->follower.setParams(Params{}));
+  return toC(self->mission.setParams(Params{}));
 }
 
 void auvlos_default_params(auvlos_params_t* params) {
@@ -225,6 +246,7 @@ void auvlos_default_params(auvlos_params_t* params) {
   params->heading_law = static_cast<auvlos_heading_law_t>(p.control.heading_law);
   params->vertical_control = static_cast<auvlos_vertical_control_t>(p.control.vertical);
   params->smc_tanh_boundary_layer = p.control.heading_smc.boundary_layer == auvlos::BoundaryLayer::kTanh ? 1 : 0;
+  params->nav_confirm_samples = p.navigation.confirm_samples;
 }
 
 auvlos_status_t auvlos_set_params(auvlos_state_t* state, const auvlos_params_t* params) {
@@ -236,7 +258,7 @@ auvlos_status_t auvlos_set_params(auvlos_state_t* state, const auvlos_params_t* 
   if (params == nullptr || !toCpp(*params, p)) {
     return AUVLOS_INVALID_PARAMETER;
   }
-  return toC(self->follower.setParams(p));
+  return toC(self->mission.setParams(p));
 }
 
 auvlos_status_t auvlos_clear_waypoints(auvlos_state_t* state) {
@@ -264,7 +286,31 @@ auvlos_status_t auvlos_start(auvlos_state_t* state) {
   if (self == nullptr) {
     return state == nullptr ? AUVLOS_INVALID_PARAMETER : AUVLOS_NOT_INITIALIZED;
   }
-  return toC(self->follower.setPath(self->pending));
+  return toC(self->mission.setPath(self->pending));
+}
+
+auvlos_status_t auvlos_start_line(auvlos_state_t* state, auvlos_real_t north_m, auvlos_real_t east_m,
+                                  auvlos_real_t down_m, auvlos_real_t course_rad, auvlos_real_t length_m) {
+  CState* self = stateOf(state);
+  if (self == nullptr) {
+    return state == nullptr ? AUVLOS_INVALID_PARAMETER : AUVLOS_NOT_INITIALIZED;
+  }
+  return toC(self->mission.setLine(auvlos::Vec3<Real>(north_m, east_m, down_m), course_rad, length_m));
+}
+
+auvlos_status_t auvlos_start_orbit(auvlos_state_t* state, auvlos_real_t north_m, auvlos_real_t east_m,
+                                   auvlos_real_t down_m, auvlos_real_t radius_m, int32_t clockwise,
+                                   auvlos_real_t length_m) {
+  CState* self = stateOf(state);
+  if (self == nullptr) {
+    return state == nullptr ? AUVLOS_INVALID_PARAMETER : AUVLOS_NOT_INITIALIZED;
+  }
+  if (clockwise != 0 && clockwise != 1) {
+    return AUVLOS_INVALID_PARAMETER;
+  }
+  const auvlos::OrbitDirection direction =
+      clockwise == 1 ? auvlos::OrbitDirection::kClockwise : auvlos::OrbitDirection::kCounterClockwise;
+  return toC(self->mission.setOrbit(auvlos::Vec3<Real>(north_m, east_m, down_m), radius_m, direction, length_m));
 }
 
 auvlos_status_t auvlos_step(auvlos_state_t* state, const auvlos_nav_t* nav, auvlos_real_t dt_s,
@@ -278,9 +324,9 @@ auvlos_status_t auvlos_step(auvlos_state_t* state, const auvlos_nav_t* nav, auvl
     }
     return s;
   }
-  auvlos::PathFollowerOutput<Real> result;
+  auvlos::MissionOutput<Real> result;
   if (nav == nullptr) {
-    result = self->follower.lastOutput();
+    result = self->mission.lastOutput();
     result.status = auvlos::Status::kInvalidParameter;
     result.guidance.switched = false;
   } else {
@@ -292,7 +338,8 @@ auvlos_status_t auvlos_step(auvlos_state_t* state, const auvlos_nav_t* nav, auvl
     n.surge_mps = nav->surge_mps;
     n.pitch_rate_radps = nav->pitch_rate_radps;
     n.yaw_rate_radps = nav->yaw_rate_radps;
-    result = self->follower.update(n, dt_s);
+    n.sway_mps = nav->sway_mps;
+    result = self->mission.update(n, dt_s);
   }
   if (out != nullptr) {
     toC(result, *out);

@@ -17,6 +17,12 @@ void appendNumber(std::string& out, double value) {
   out.append(buf, res.ptr);
 }
 
+void appendExactNumber(std::string& out, double value) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, value);
+  out.append(buf, res.ptr);
+}
+
 CsvLog::CsvLog(const std::string& path) : file_(path) {
   std::string header;
   for (const char* name : kCsvColumns) {
@@ -61,6 +67,12 @@ void CsvLog::write(const TickSample& s) {
   line_ += s.nav_action;
   line_ += ',';
   appendNumber(line_, s.nav_fix_age_s);
+  const NavState<double>& n = s.nav;
+  for (const double v : {n.pos_ned.x(), n.pos_ned.y(), n.pos_ned.z(), n.roll_rad, n.pitch_rad, n.heading_rad,
+                         n.surge_mps, n.sway_mps, n.pitch_rate_radps, n.yaw_rate_radps}) {
+    line_ += ',';
+    appendExactNumber(line_, v);
+  }
   line_ += '\n';
   file_.stream() << line_;
 }

@@ -2,6 +2,7 @@
 /// Navigation-log reader: header by name with aliases, strict numeric cells.
 #include "auvlos/sim/replay/navlog.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -13,7 +14,7 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 /// Index of each quantity in navColumns().
-enum Quantity : std::size_t { kTime, kX, kY, kZ, kRoll, kPitch, kHeading, kSurge, kPitchRate, kYawRate, kCount };
+enum Quantity : std::size_t { kTime, kX, kY, kZ, kRoll, kPitch, kHeading, kSurge, kPitchRate, kYawRate, kSway, kCount };
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -74,10 +75,18 @@ std::vector<std::optional<Located>> locateColumns(const std::vector<std::string>
   }
   std::vector<std::optional<Located>> where(kCount);
   const auto& cols = navColumns();
+  // A simulator log carries both the true state (x_m, ...) and the navigation sample the tick
+  // was given (nav_x_m, ...): the sample is what a replay must feed, so it is read alone.
+  const bool simulator_log = std::find(header.begin(), header.end(), "nav_x_m") != header.end();
   for (std::size_t q = 0; q < cols.size(); ++q) {
     for (const NavColumnName& n : cols[q].names) {
+      const bool sample_column = simulator_log && q != kTime;
+      if (sample_column && std::string(n.name) != cols[q].quantity) {
+        continue;  // a simulator log: the canonical nav_ names only
+      }
+      const std::string wanted = sample_column ? "nav_" + std::string(n.name) : std::string(n.name);
       for (std::size_t i = 0; i < header.size(); ++i) {
-        if (header[i] != n.name) {
+        if (header[i] != wanted) {
           continue;
         }
         if (where[q]) {
@@ -112,6 +121,7 @@ const std::vector<NavColumn>& navColumns() {
       {"u_mps", false, {{"u_mps", 1.0}, {"surge_mps", 1.0}}},
       {"q_radps", false, {{"q_radps", 1.0}, {"pitch_rate_radps", 1.0}, {"q_degps", kDeg}}},
       {"r_radps", false, {{"r_radps", 1.0}, {"yaw_rate_radps", 1.0}, {"r_degps", kDeg}}},
+      {"v_mps", false, {{"v_mps", 1.0}, {"sway_mps", 1.0}}},
   };
   return kColumns;
 }
@@ -181,6 +191,7 @@ NavLog parseNavLog(std::istream& in, const std::string& origin) {
     s.nav.surge_mps = v[kSurge];
     s.nav.pitch_rate_radps = v[kPitchRate];
     s.nav.yaw_rate_radps = v[kYawRate];
+    s.nav.sway_mps = v[kSway];
     log.rows.push_back(s);
   }
   if (in.bad()) {

@@ -9,12 +9,9 @@
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
 
-#include "../detail/checks.hpp"
 
 namespace auvlos::sim {
 namespace {
-
-using detail::requireOk;
 
 /// Replay CSV columns: guidance always, commands when the controller inputs are logged.
 constexpr const char* kGuidanceColumns[] = {"t_s",   "psi_d_rad", "theta_d_rad", "u_d_mps", "segment", "x_e_m",
@@ -24,20 +21,16 @@ constexpr const char* kCommandColumns[] = {"delta_r_cmd_rad", "delta_s_cmd_rad",
 }  // namespace
 
 ReplayPath replayPath(const Scenario& s) {
-  if (s.path_source != PathSource::kWaypoints) {
-    throw std::invalid_argument(std::string("replay needs a 'waypoints:' scenario (this one has a ") +
-                                toString(s.path_source) + ")");
+  if (s.path_source == PathSource::kPlanner) {
+    throw std::invalid_argument("replay needs a 'waypoints:' or 'path_field:' scenario (this one has a planner)");
   }
-  return waypointPath(s);
+  return s.path_source == PathSource::kWaypoints ? waypointPath(s) : ReplayPath{};
 }
 
-Replayer::Replayer(const Scenario& s)
-    : nominal_dt_s_(s.sim.dt_s), follower_(std::make_unique<PathFollower<double, kSimMaxWaypoints>>()) {
-  PathFollowerParams<double> p;
-  p.guidance = losParams(s);
-  p.control = autopilotParams(s);
-  requireOk(follower_->setParams(p), "guidance or control parameters");
-  requireOk(follower_->setPath(replayPath(s)), "guidance path");
+Replayer::Replayer(const Scenario& s) : nominal_dt_s_(s.sim.dt_s), mission_(std::make_unique<SimMission>()) {
+  if (const auto refused = setUpMission(s, replayPath(s), *mission_)) {
+    throw std::invalid_argument(refused->key + ": " + refused->what);
+  }
 }
 
 double Replayer::intervalTo(double t_s) const {
@@ -57,17 +50,12 @@ ReplayRow Replayer::step(const NavSample& row) {
   ReplayRow out;
   out.t_s = row.t_s;
   out.dt_s = intervalTo(row.t_s);
-  out.tick = follower_->update(row.nav, out.dt_s);
-  if (isValid(out.tick.status)) {
+  out.tick = mission_->update(row.nav, out.dt_s);
+  // Every row with a usable time stamp is a call of the tick, as every simulator tick is,
+  // held sample or not: the Mission carries the time of held calls over to the next tick.
+  if (std::isfinite(out.dt_s) && out.dt_s > 0.0) {
     has_last_ = true;
     last_t_s_ = row.t_s;
-  }
-  if (!has_last_) {
-    // Nothing accepted yet: the held output is the guidance's initial one (first leg).
-    out.tick.reference.heading_rad = out.tick.guidance.heading_rad;
-    out.tick.reference.pitch_rad = out.tick.guidance.pitch_rad;
-    out.tick.reference.speed_mps = out.tick.guidance.speed_mps;
-    out.tick.command.pitch_cmd_rad = out.tick.guidance.pitch_rad;
   }
   return out;
 }

@@ -17,9 +17,8 @@ template <class E>
 const Choices<E>& choices();
 
 template <>
-inline const Choices<GuidanceLaw>& choices<GuidanceLaw>() {
-  static const Choices<GuidanceLaw> c{
-      {"los", GuidanceLaw::kLos}, {"ilos", GuidanceLaw::kIlos}, {"alos", GuidanceLaw::kAlos}};
+inline const Choices<LosLaw>& choices<LosLaw>() {
+  static const Choices<LosLaw> c{{"los", LosLaw::kPlain}, {"ilos", LosLaw::kIntegral}, {"alos", LosLaw::kAdaptive}};
   return c;
 }
 template <>

@@ -14,13 +14,13 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "auvlos/sim/scenario/core_params.hpp"
+#include "auvlos/sim/scenario/mission_setup.hpp"
 #include "choices.hpp"
 
 namespace auvlos::sim {
 
 const char* toString(PathSource v) noexcept { return detail::nameOf(v); }
-const char* toString(GuidanceLaw v) noexcept { return detail::nameOf(v); }
+const char* toString(LosLaw v) noexcept { return detail::nameOf(v); }
 const char* toString(HeadingLaw v) noexcept { return detail::nameOf(v); }
 const char* toString(Integrator v) noexcept { return detail::nameOf(v); }
 const char* toString(FieldShape v) noexcept { return detail::nameOf(v); }
@@ -315,6 +315,10 @@ NavFault parseFault(const Node& item, const std::string& key, Context& ctx) {
 
 template <class T>
 using Ref = std::function<T&(Scenario&)>;
+/// Several places one key sets: a file value that more than one core struct reads (a vehicle's
+/// actuator limit is also its controllers' saturation). Their defaults must agree.
+template <class T>
+using Refs = std::vector<Ref<T>>;
 using Parse = std::function<void(const Node&, const std::string&, Scenario&, Context&)>;
 
 /// One key of the format: its documentation row, whether it is required once its section is
@@ -330,20 +334,44 @@ Scenario& defaults() {
   return d;
 }
 
-Entry number(std::string key, std::string unit, Range range, const Ref<double>& ref, std::string meaning) {
-  KeyDoc doc{std::move(key), "number", std::move(unit), formatNumber(ref(defaults())), range.text(), std::move(meaning)};
-  return {doc, false, [range, ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
-            ref(s) = parseNumber(n, k, c, range);
+/// The one default of the places a key sets (a schema error if they disagree).
+double defaultOf(const std::string& key, const Refs<double>& refs) {
+  const double d = refs.front()(defaults());
+  for (const auto& r : refs) {
+    if (r(defaults()) != d) {
+      throw std::logic_error("scenario schema: the places key '" + key + "' sets have different defaults");
+    }
+  }
+  return d;
+}
+
+Entry number(std::string key, std::string unit, Range range, const Refs<double>& refs, std::string meaning) {
+  const double def = defaultOf(key, refs);
+  KeyDoc doc{std::move(key), "number", std::move(unit), formatNumber(def), range.text(), std::move(meaning)};
+  return {doc, false, [range, refs](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            const double v = parseNumber(n, k, c, range);
+            for (const auto& r : refs) {
+              r(s) = v;
+            }
           }};
+}
+Entry number(std::string key, std::string unit, Range range, const Ref<double>& ref, std::string meaning) {
+  return number(std::move(key), std::move(unit), range, Refs<double>{ref}, std::move(meaning));
 }
 
 /// A `*_deg` key stored in radians.
-Entry degrees(std::string key, Range range_deg, const Ref<double>& ref_rad, std::string meaning) {
-  KeyDoc doc{std::move(key), "number", "deg", formatNumber(radToDeg(ref_rad(defaults()))), range_deg.text(),
-             std::move(meaning)};
-  return {doc, false, [range_deg, ref_rad](const Node& n, const std::string& k, Scenario& s, Context& c) {
-            ref_rad(s) = degToRad(parseNumber(n, k, c, range_deg));
+Entry degrees(std::string key, Range range_deg, const Refs<double>& refs_rad, std::string meaning) {
+  const double def = defaultOf(key, refs_rad);
+  KeyDoc doc{std::move(key), "number", "deg", formatNumber(radToDeg(def)), range_deg.text(), std::move(meaning)};
+  return {doc, false, [range_deg, refs_rad](const Node& n, const std::string& k, Scenario& s, Context& c) {
+            const double v = degToRad(parseNumber(n, k, c, range_deg));
+            for (const auto& r : refs_rad) {
+              r(s) = v;
+            }
           }};
+}
+Entry degrees(std::string key, Range range_deg, const Ref<double>& ref_rad, std::string meaning) {
+  return degrees(std::move(key), range_deg, Refs<double>{ref_rad}, std::move(meaning));
 }
 
 Entry boolean(std::string key, const Ref<bool>& ref, std::string meaning) {
@@ -387,36 +415,44 @@ Entry withDefaultText(Entry e, std::string def) {
   return e;
 }
 
-/// The four keys of a sliding-mode block under `prefix`.
-void smcKeys(std::vector<Entry>& t, const std::string& prefix, const Ref<SmcGains>& gains, const std::string& axis) {
-  const auto field = [gains](double SmcGains::*m) -> Ref<double> {
-    return [gains, m](Scenario& s) -> double& { return gains(s).*m; };
+/// The four keys of a sliding-mode block under `prefix`: the gains of a core SMC controller's
+/// parameters (HeadingSmc::Params or PitchSmc::Params, which name them alike).
+template <class Params>
+void smcKeys(std::vector<Entry>& t, const std::string& prefix, const Ref<Params>& params, const std::string& axis) {
+  const auto field = [params](double Params::*m) -> Ref<double> {
+    return [params, m](Scenario& s) -> double& { return params(s).*m; };
   };
-  t.push_back(number(prefix + ".lambda_radps", "1/s", positive(), field(&SmcGains::lambda_radps),
+  t.push_back(number(prefix + ".lambda_radps", "1/s", positive(), field(&Params::lambda_radps),
                      axis + " error-dynamics bandwidth lambda"));
-  t.push_back(number(prefix + ".damping_gain", "-", nonNegative(), field(&SmcGains::damping_gain),
+  t.push_back(number(prefix + ".damping_gain", "-", nonNegative(), field(&Params::damping_gain),
                      axis + " linear gain K_d on the sliding variable"));
-  t.push_back(number(prefix + ".switching_gain_radps", "rad/s", nonNegative(), field(&SmcGains::switching_gain_radps),
+  t.push_back(number(prefix + ".switching_gain_radps", "rad/s", nonNegative(), field(&Params::switching_gain_radps),
                      axis + " switching gain K_sigma"));
-  t.push_back(number(prefix + ".boundary_layer_radps", "rad/s", positive(), field(&SmcGains::boundary_layer_radps),
+  t.push_back(number(prefix + ".boundary_layer_radps", "rad/s", positive(), field(&Params::boundary_layer_radps),
                      axis + " boundary-layer thickness phi"));
 }
 
-/// The keys of an angle reference model under `prefix` (rates in deg/s in the file).
-void referenceKeys(std::vector<Entry>& t, const std::string& prefix, const Ref<ReferenceConfig>& ref,
-                   const std::string& axis) {
-  const auto field = [ref](double ReferenceConfig::*m) -> Ref<double> {
-    return [ref, m](Scenario& s) -> double& { return ref(s).*m; };
+/// The keys of an angle reference model under `prefix` (rates in deg/s in the file), set in
+/// every controller of the axis that has one (the heading's SMC and LQR share the key).
+void referenceKeys(std::vector<Entry>& t, const std::string& prefix,
+                   const std::vector<Ref<AngleReferenceModel<double>::Params>>& refs, const std::string& axis) {
+  using RefParams = AngleReferenceModel<double>::Params;
+  const auto field = [&refs](double RefParams::*m) {
+    Refs<double> out;
+    for (const auto& ref : refs) {
+      out.push_back([ref, m](Scenario& s) -> double& { return ref(s).*m; });
+    }
+    return out;
   };
-  t.push_back(number(prefix + ".natural_frequency_radps", "rad/s", positive(),
-                     field(&ReferenceConfig::natural_frequency_radps), axis + " reference model natural frequency"));
-  t.push_back(number(prefix + ".damping_ratio", "-", positive(), field(&ReferenceConfig::damping_ratio),
+  t.push_back(number(prefix + ".natural_frequency_radps", "rad/s", positive(), field(&RefParams::natural_frequency_radps),
+                     axis + " reference model natural frequency"));
+  t.push_back(number(prefix + ".damping_ratio", "-", positive(), field(&RefParams::damping_ratio),
                      axis + " reference model damping ratio"));
-  t.push_back(degrees(prefix + ".rate_limit_deg_s", openClosed(0, 90), field(&ReferenceConfig::rate_limit_radps),
+  t.push_back(degrees(prefix + ".rate_limit_deg_s", openClosed(0, 90), field(&RefParams::rate_limit_radps),
                       axis + " reference model rate limit"));
   t.back().doc.unit = "deg/s";
-  t.push_back(degrees(prefix + ".accel_limit_deg_s2", openClosed(0, 90),
-                      field(&ReferenceConfig::accel_limit_radps2), axis + " reference model acceleration limit"));
+  t.push_back(degrees(prefix + ".accel_limit_deg_s2", openClosed(0, 90), field(&RefParams::accel_limit_radps2),
+                      axis + " reference model acceleration limit"));
   t.back().doc.unit = "deg/s^2";
 }
 
@@ -439,12 +475,18 @@ const std::vector<Entry>& schema() {
                    }
                    s.vehicle.model = m;
                  }});
-    t.push_back(degrees("vehicle.rudder_limit_deg", openClosed(0, 45), AUVLOS_REF(vehicle.params.rudder_limit_rad),
-                        "rudder deflection limit |delta_r|"));
+    // An actuator limit is the plant's and the saturation of the controllers driving it.
+    t.push_back(degrees("vehicle.rudder_limit_deg", openClosed(0, 45),
+                        {AUVLOS_REF(vehicle.params.rudder_limit_rad), AUVLOS_REF(mission.control.heading_smc.rudder_limit_rad),
+                         AUVLOS_REF(mission.control.heading_lqr.rudder_limit_rad)},
+                        "rudder deflection limit |delta_r| (plant and heading controller)"));
     t.push_back(degrees("vehicle.stern_plane_limit_deg", openClosed(0, 45),
-                        AUVLOS_REF(vehicle.params.stern_plane_limit_rad), "stern-plane deflection limit |delta_s|"));
-    t.push_back(number("vehicle.rpm_limit", "rpm", openClosed(0, 3000), AUVLOS_REF(vehicle.params.rpm_limit),
-                       "propeller speed limit |n|"));
+                        {AUVLOS_REF(vehicle.params.stern_plane_limit_rad),
+                         AUVLOS_REF(mission.control.pitch.stern_plane_limit_rad)},
+                        "stern-plane deflection limit |delta_s| (plant and pitch controller)"));
+    t.push_back(number("vehicle.rpm_limit", "rpm", openClosed(0, 3000),
+                       {AUVLOS_REF(vehicle.params.rpm_limit), AUVLOS_REF(mission.control.speed.rpm_limit)},
+                       "propeller speed limit |n| (plant and speed controller)"));
     t.push_back(number("vehicle.net_buoyancy_n", "N", closed(-50, 50), AUVLOS_REF(vehicle.params.net_buoyancy_n),
                        "B - W (> 0 floats up)"));
     // initial state
@@ -517,100 +559,118 @@ const std::vector<Entry>& schema() {
                         "line: its course chi_q"));
     t.push_back(number("path_field.radius_m", "m", positive(), AUVLOS_REF(path_field.radius_m), "orbit radius rho"));
     t.push_back(boolean("path_field.clockwise", AUVLOS_REF(path_field.clockwise), "orbit direction seen from above"));
-    t.push_back(degrees("path_field.chi_inf_deg", openClosed(0, 90), AUVLOS_REF(path_field.chi_inf_rad),
+    t.push_back(degrees("path_field.chi_inf_deg", openClosed(0, 90), AUVLOS_REF(mission.line.approach_angle_rad),
                         "line: course offset far from the line chi_inf"));
-    t.push_back(number("path_field.k", "1/m", positive(), AUVLOS_REF(path_field.k),
-                       "convergence gain k of the field"));
+    t.push_back({{"path_field.k", "number", "1/m (line), - (orbit)",
+                  formatNumber(defaults().mission.line.gain_per_m) + " (line), " +
+                      formatNumber(defaults().mission.orbit.gain) + " (orbit)",
+                  "> 0", "convergence gain k of the field"},
+                 false,
+                 [](const Node& n, const std::string& k, Scenario& s, Context& c) {
+                   const double v = parseNumber(n, k, c, positive());
+                   s.mission.line.gain_per_m = v;  // the shape decides which field flies
+                   s.mission.orbit.gain = v;
+                 }});
     t.push_back(number("path_field.depth_m", "m", closed(0, 100), AUVLOS_REF(path_field.depth_m), "depth held"));
     t.push_back(number("path_field.length_m", "m", positive(), AUVLOS_REF(path_field.length_m),
                        "mission ends after this distance flown along the path"));
-    t.push_back(number("speed_mps", "m/s", openClosed(0, 2.5), AUVLOS_REF(speed_mps), "desired surge speed u_d"));
+    t.push_back(number("speed_mps", "m/s", openClosed(0, 2.5), AUVLOS_REF(mission.guidance.default_speed_mps),
+                       "desired surge speed u_d (legs without their own, and path_field missions)"));
     // guidance
-    t.push_back(choice<GuidanceLaw>("guidance.law", AUVLOS_REF(guidance.law),
+    t.push_back(choice<LosLaw>("guidance.law", AUVLOS_REF(mission.guidance.horizontal.law),
                                     "LOS, integral LOS or adaptive LOS (current compensation); both axes "
                                     "unless vertical_law is given"));
-    t.push_back(withDefaultText(choice<GuidanceLaw>("guidance.vertical_law", AUVLOS_REF(guidance.vertical_law),
-                                                    "law of the vertical axis (overrides guidance.law there)"),
+    t.push_back(withDefaultText(choice<LosLaw>("guidance.vertical_law", AUVLOS_REF(mission.guidance.vertical.law),
+                                               "law of the vertical axis (overrides guidance.law there)"),
                                 "guidance.law"));
-    t.back().parse = [](const Node& n, const std::string& k, Scenario& s, Context& c) {
-      s.guidance.vertical_law = parseChoice<GuidanceLaw>(n, k, c);
-      s.guidance.has_vertical_law = true;
-    };
-    t.push_back(number("guidance.lookahead_m", "m", positive(), AUVLOS_REF(guidance.los.lookahead_h_m),
+    t.push_back(number("guidance.lookahead_m", "m", positive(), AUVLOS_REF(mission.guidance.lookahead_h_m),
                        "horizontal look-ahead distance Delta_h"));
-    t.push_back(number("guidance.lookahead_vertical_m", "m", positive(), AUVLOS_REF(guidance.los.lookahead_v_m),
-                       "vertical look-ahead distance Delta_v"));
-    t.push_back(choice<VerticalMode>("guidance.vertical", AUVLOS_REF(guidance.los.vertical_mode),
+    t.push_back(number("guidance.lookahead_vertical_m", "m", positive(), {AUVLOS_REF(mission.guidance.lookahead_v_m), AUVLOS_REF(mission.line.vertical.lookahead_m),
+                        AUVLOS_REF(mission.orbit.vertical.lookahead_m)},
+                       "vertical look-ahead distance Delta_v (also of path_field depth keeping)"));
+    t.push_back(choice<VerticalMode>("guidance.vertical", AUVLOS_REF(mission.guidance.vertical_mode),
                                      "vertical LOS: coupled (seed eq. 10b) or decoupled"));
-    t.push_back(degrees("guidance.max_pitch_deg", Range{0, 90, true, true}, AUVLOS_REF(guidance.los.max_pitch_rad),
-                        "limit of the pitch command |theta_d|"));
-    t.push_back(choice<SwitchRule>("guidance.switching", AUVLOS_REF(guidance.los.switch_rule),
+    t.push_back(degrees("guidance.max_pitch_deg", Range{0, 90, true, true}, {AUVLOS_REF(mission.guidance.max_pitch_rad), AUVLOS_REF(mission.line.vertical.max_pitch_rad),
+                         AUVLOS_REF(mission.orbit.vertical.max_pitch_rad)},
+                        "limit of the pitch command |theta_d| (also of path_field depth keeping)"));
+    t.push_back(choice<SwitchRule>("guidance.switching", AUVLOS_REF(mission.guidance.switch_rule),
                                    "waypoint switching: along-track fraction p* >= 1, remaining along-track "
                                    "distance <= R, or sphere of radius R"));
-    t.push_back(number("guidance.acceptance_radius_m", "m", positive(), AUVLOS_REF(guidance.los.switch_radius_m),
+    t.push_back(number("guidance.acceptance_radius_m", "m", positive(), AUVLOS_REF(mission.guidance.switch_radius_m),
                        "acceptance radius R (radius/sphere); must be shorter than every segment"));
     t.push_back(number("guidance.integral_gain_mps", "m/s", nonNegative(),
-                       AUVLOS_REF(guidance.los.horizontal.integral_gain), "ILOS integral gain kappa (both axes)"));
+                       {AUVLOS_REF(mission.guidance.horizontal.integral_gain), AUVLOS_REF(mission.guidance.vertical.integral_gain)},
+                       "ILOS integral gain kappa (both axes)"));
     t.push_back(number("guidance.adaptive_gain_h", "1/(m s)", nonNegative(),
-                       AUVLOS_REF(guidance.los.horizontal.adaptive_gain), "ALOS horizontal adaptation gain gamma_h"));
+                       AUVLOS_REF(mission.guidance.horizontal.adaptive_gain), "ALOS horizontal adaptation gain gamma_h"));
     t.push_back(number("guidance.adaptive_gain_v", "1/(m s)", nonNegative(),
-                       AUVLOS_REF(guidance.los.vertical.adaptive_gain), "ALOS vertical adaptation gain gamma_v"));
+                       AUVLOS_REF(mission.guidance.vertical.adaptive_gain), "ALOS vertical adaptation gain gamma_v"));
     t.push_back(degrees("guidance.crab_bound_deg", Range{0, 90, true, true},
-                        AUVLOS_REF(guidance.los.horizontal.crab_bound_rad), "bound M of the ALOS crab estimates"));
-    t.push_back(number("guidance.capture_m", "m", positive(), AUVLOS_REF(guidance.capture_m),
+                        {AUVLOS_REF(mission.guidance.horizontal.crab_bound_rad), AUVLOS_REF(mission.guidance.vertical.crab_bound_rad)},
+                        "bound M of the ALOS crab estimates (both axes)"));
+    t.push_back(number("guidance.capture_m", "m", positive(), AUVLOS_REF(capture_m),
                        "|y_e| and |z_e| below this count as captured (summary statistics start there)"));
     t.push_back(number("guidance.monitor.max_track_error_m", "m", positive(),
-                       AUVLOS_REF(guidance.los.divergence.max_track_error_m),
+                       AUVLOS_REF(mission.guidance.divergence.max_track_error_m),
                        "divergence: sqrt(y_e^2 + z_e^2) above this for track_error_time_s"));
     t.push_back(number("guidance.monitor.track_error_time_s", "s", nonNegative(),
-                       AUVLOS_REF(guidance.los.divergence.track_error_time_s), "divergence: persistence of the track error"));
+                       AUVLOS_REF(mission.guidance.divergence.track_error_time_s), "divergence: persistence of the track error"));
     t.push_back(number("guidance.monitor.min_progress_mps", "m/s", nonNegative(),
-                       AUVLOS_REF(guidance.los.divergence.min_progress_mps),
+                       AUVLOS_REF(mission.guidance.divergence.min_progress_mps),
                        "divergence: along-track speed below this for progress_time_s"));
     t.push_back(number("guidance.monitor.progress_time_s", "s", nonNegative(),
-                       AUVLOS_REF(guidance.los.divergence.progress_time_s), "divergence: persistence of a stall"));
+                       AUVLOS_REF(mission.guidance.divergence.progress_time_s), "divergence: persistence of a stall"));
     // control
-    t.push_back(choice<VerticalControl>("control.vertical", AUVLOS_REF(control.vertical),
+    t.push_back(choice<VerticalControl>("control.vertical", AUVLOS_REF(mission.control.vertical),
                                         "vertical loop: pitch command from guidance, or depth hold on the "
                                         "path's depth (control.depth)"));
-    t.push_back(choice<HeadingLaw>("control.heading.law", AUVLOS_REF(control.heading.law),
+    t.push_back(choice<HeadingLaw>("control.heading.law", AUVLOS_REF(mission.control.heading_law),
                                    "heading controller: sliding mode or LQR"));
     t.push_back(number("control.heading.nomoto_gain_1ps", "1/s", positive(),
-                       AUVLOS_REF(control.heading.nomoto_gain_1ps), "Nomoto gain K (steady yaw rate per rudder angle)"));
+                       {AUVLOS_REF(mission.control.heading_smc.nomoto_gain_1ps),
+                        AUVLOS_REF(mission.control.heading_lqr.nomoto_gain_1ps)}, "Nomoto gain K (steady yaw rate per rudder angle)"));
     t.push_back(number("control.heading.nomoto_time_constant_s", "s", positive(),
-                       AUVLOS_REF(control.heading.nomoto_time_constant_s), "Nomoto time constant T"));
-    smcKeys(t, "control.heading.smc", [](Scenario& s) -> SmcGains& { return s.control.heading.smc; }, "heading");
+                       {AUVLOS_REF(mission.control.heading_smc.nomoto_time_constant_s),
+                        AUVLOS_REF(mission.control.heading_lqr.nomoto_time_constant_s)}, "Nomoto time constant T"));
+    smcKeys<HeadingSmc<double>::Params>(
+        t, "control.heading.smc",
+        [](Scenario& s) -> HeadingSmc<double>::Params& { return s.mission.control.heading_smc; }, "heading");
     t.push_back(number("control.heading.lqr.q_heading", "1/rad^2", positive(),
-                       AUVLOS_REF(control.heading.lqr.q_heading_per_rad2), "LQR weight on the heading error squared"));
+                       AUVLOS_REF(mission.control.heading_lqr.q_heading_per_rad2), "LQR weight on the heading error squared"));
     t.push_back(number("control.heading.lqr.q_rate", "1/(rad/s)^2", nonNegative(),
-                       AUVLOS_REF(control.heading.lqr.q_rate_per_radps2), "LQR weight on the yaw-rate error squared"));
+                       AUVLOS_REF(mission.control.heading_lqr.q_rate_per_radps2), "LQR weight on the yaw-rate error squared"));
     t.push_back(number("control.heading.lqr.q_integral", "1/(rad s)^2", nonNegative(),
-                       AUVLOS_REF(control.heading.lqr.q_integral_per_rad2s2),
+                       AUVLOS_REF(mission.control.heading_lqr.q_integral_per_rad2s2),
                        "LQR weight on the heading-error integral squared (0: no integral state)"));
     t.push_back(number("control.heading.lqr.r_rudder", "1/rad^2", positive(),
-                       AUVLOS_REF(control.heading.lqr.r_rudder_per_rad2), "LQR weight on the rudder angle squared"));
+                       AUVLOS_REF(mission.control.heading_lqr.r_rudder_per_rad2), "LQR weight on the rudder angle squared"));
     referenceKeys(t, "control.heading.reference",
-                  [](Scenario& s) -> ReferenceConfig& { return s.control.heading.reference; }, "heading");
-    t.push_back(number("control.pitch.pitch_gain_1ps", "1/s", positive(), AUVLOS_REF(control.pitch.pitch_gain_1ps),
+                  {[](Scenario& s) -> AngleReferenceModel<double>::Params& { return s.mission.control.heading_smc.reference; },
+                   [](Scenario& s) -> AngleReferenceModel<double>::Params& { return s.mission.control.heading_lqr.reference; }},
+                  "heading");
+    t.push_back(number("control.pitch.pitch_gain_1ps", "1/s", positive(), AUVLOS_REF(mission.control.pitch.pitch_gain_1ps),
                        "pitch model gain K_theta (nose-down rate per stern-plane angle)"));
     t.push_back(number("control.pitch.pitch_time_constant_s", "s", positive(),
-                       AUVLOS_REF(control.pitch.pitch_time_constant_s), "pitch model time constant T_theta"));
-    smcKeys(t, "control.pitch.smc", [](Scenario& s) -> SmcGains& { return s.control.pitch.smc; }, "pitch");
+                       AUVLOS_REF(mission.control.pitch.pitch_time_constant_s), "pitch model time constant T_theta"));
+    smcKeys<PitchSmc<double>::Params>(
+        t, "control.pitch.smc", [](Scenario& s) -> PitchSmc<double>::Params& { return s.mission.control.pitch; },
+        "pitch");
     referenceKeys(t, "control.pitch.reference",
-                  [](Scenario& s) -> ReferenceConfig& { return s.control.pitch.reference; }, "pitch");
-    t.push_back(number("control.depth.look_ahead_m", "m", positive(), AUVLOS_REF(control.depth.look_ahead_m),
+                  {[](Scenario& s) -> AngleReferenceModel<double>::Params& { return s.mission.control.pitch.reference; }},
+                  "pitch");
+    t.push_back(number("control.depth.look_ahead_m", "m", positive(), AUVLOS_REF(mission.control.depth.look_ahead_m),
                        "depth hold: depth error that asks for 45 deg (before the limit)"));
-    t.push_back(degrees("control.depth.max_pitch_deg", openClosed(0, 60), AUVLOS_REF(control.depth.max_pitch_rad),
+    t.push_back(degrees("control.depth.max_pitch_deg", openClosed(0, 60), AUVLOS_REF(mission.control.depth.max_pitch_rad),
                         "depth hold: pitch command limit"));
     t.push_back(number("control.depth.integral_gain_1ps", "1/s", nonNegative(),
-                       AUVLOS_REF(control.depth.integral_gain_1ps), "depth hold: integral gain (0: none)"));
+                       AUVLOS_REF(mission.control.depth.integral_gain_1ps), "depth hold: integral gain (0: none)"));
     t.push_back(number("control.speed.feedforward_slope_rpm_per_mps", "rpm/(m/s)", positive(),
-                       AUVLOS_REF(control.speed.feedforward_slope_rpm_per_mps), "steady-state rpm map slope a"));
+                       AUVLOS_REF(mission.control.speed.feedforward_slope_rpm_per_mps), "steady-state rpm map slope a"));
     t.push_back(number("control.speed.feedforward_offset_rpm", "rpm", any(),
-                       AUVLOS_REF(control.speed.feedforward_offset_rpm), "steady-state rpm map offset b"));
+                       AUVLOS_REF(mission.control.speed.feedforward_offset_rpm), "steady-state rpm map offset b"));
     t.push_back(number("control.speed.kp_rpm_per_mps", "rpm/(m/s)", nonNegative(),
-                       AUVLOS_REF(control.speed.kp_rpm_per_mps), "speed loop proportional gain"));
-    t.push_back(number("control.speed.ki_rpm_per_m", "rpm/m", nonNegative(), AUVLOS_REF(control.speed.ki_rpm_per_m),
+                       AUVLOS_REF(mission.control.speed.kp_rpm_per_mps), "speed loop proportional gain"));
+    t.push_back(number("control.speed.ki_rpm_per_m", "rpm/m", nonNegative(), AUVLOS_REF(mission.control.speed.ki_rpm_per_m),
                        "speed loop integral gain"));
     // current
     t.push_back(number("current.speed_mps", "m/s", closed(0, 3), AUVLOS_REF(current.mean_speed_mps),
@@ -641,29 +701,31 @@ const std::vector<Entry>& schema() {
                    s.navigation.faults = parseList<NavFault>(n, k, c, "faults", parseFault);
                  }});
     t.push_back(number("navigation.monitor.max_speed_mps", "m/s", positive(),
-                       AUVLOS_REF(navigation.monitor.max_speed_mps),
+                       AUVLOS_REF(mission.navigation.max_speed_mps),
                        "health check: fastest credible speed (a farther fix is a jump)"));
     t.push_back(number("navigation.monitor.jump_margin_m", "m", nonNegative(),
-                       AUVLOS_REF(navigation.monitor.jump_margin_m),
+                       AUVLOS_REF(mission.navigation.jump_margin_m),
                        "health check: noise allowed on top of max speed times the fix age"));
     t.push_back(number("navigation.monitor.still_tolerance_m", "m", nonNegative(),
-                       AUVLOS_REF(navigation.monitor.still_tolerance_m),
+                       AUVLOS_REF(mission.navigation.still_tolerance_m),
                        "health check: a fix this close to the last one is not new"));
     t.push_back(number("navigation.monitor.min_moving_speed_mps", "m/s", nonNegative(),
-                       AUVLOS_REF(navigation.monitor.min_moving_speed_mps),
+                       AUVLOS_REF(mission.navigation.min_moving_speed_mps),
                        "health check: below this surge a still fix is not stale"));
-    t.push_back(number("navigation.monitor.stale_time_s", "s", positive(), AUVLOS_REF(navigation.monitor.stale_time_s),
+    t.push_back(number("navigation.monitor.stale_time_s", "s", positive(), AUVLOS_REF(mission.navigation.stale_time_s),
                        "health check: a fix older than this is reported stale"));
     t.push_back({{"navigation.monitor.confirm_samples", "integer", "-",
-                  std::to_string(defaults().navigation.monitor.confirm_samples), "[1, 65535]",
+                  std::to_string(defaults().mission.navigation.confirm_samples), "[1, 65535]",
                   "health check: consistent fixes that accept a jumped track"},
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
-                   s.navigation.monitor.confirm_samples =
+                   s.mission.navigation.confirm_samples =
                        static_cast<std::uint16_t>(parseInteger(n, k, c, closed(1, 65535)));
                  }});
     // sim
-    t.push_back(number("sim.dt_s", "s", openClosed(0, 1), AUVLOS_REF(sim.dt_s), "control and plant step"));
+    t.push_back(number("sim.dt_s", "s", openClosed(0, 1),
+                       {AUVLOS_REF(sim.dt_s), AUVLOS_REF(mission.control.heading_lqr.sample_time_s)},
+                       "control and plant step (also the LQR heading design's sample time)"));
     t.push_back(number("sim.t_max_s", "s", openClosed(0, kHuge), AUVLOS_REF(sim.t_max_s), "time limit"));
     t.push_back(number("sim.log_rate_hz", "Hz", positive(), AUVLOS_REF(sim.log_rate_hz),
                        "CSV rows per simulated second (<= 1/dt_s)"));
@@ -788,7 +850,7 @@ void checkWaypoints(const Scenario& s, const Context& ctx) {
       shortest_at = i;
     }
   }
-  const auto& g = s.guidance.los;
+  const auto& g = s.mission.guidance;
   if (g.switch_rule != SwitchRule::kAlongTrackFraction && !(g.switch_radius_m < shortest)) {
     const std::string key = "guidance.acceptance_radius_m";
     const std::string what = "must be shorter than every segment (got " + formatNumber(g.switch_radius_m) +
@@ -803,6 +865,9 @@ void checkWaypoints(const Scenario& s, const Context& ctx) {
 
 void checkCrossKeys(Scenario& s, const Context& ctx) {
   checkPathSource(s, ctx);
+  if (!ctx.seen("guidance.vertical_law")) {
+    s.mission.guidance.vertical.law = s.mission.guidance.horizontal.law;  // guidance.law: both axes
+  }
   if (s.path_source == PathSource::kWaypoints) {
     checkWaypoints(s, ctx);
   }

@@ -8,11 +8,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "auvlos/autopilot/path_follower.hpp"
-#include "auvlos/guidance/nav_monitor.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "auvlos/sim/nav/nav_faults.hpp"
-#include "auvlos/sim/scenario/core_params.hpp"
 #include "auvlos/sim/plant/plant.hpp"
+#include "auvlos/sim/scenario/mission_setup.hpp"
 
 #include "../detail/checks.hpp"
 
@@ -36,7 +35,6 @@ int exitCode(MissionStatus s) noexcept { return s == MissionStatus::kCompleted ?
 namespace {
 
 using Path = SimPath;
-using Follower = PathFollower<double, kSimMaxWaypoints>;
 
 using detail::requireOk;
 
@@ -59,86 +57,6 @@ MissionStatus planPathFor(const Scenario& s, Path& path) {
   return r.status == Status::kOk ? MissionStatus::kCompleted : MissionStatus::kPlannerFailed;
 }
 
-/// What one guidance-and-control tick produced, whichever reference the scenario uses.
-struct Tick {
-  auvlos::ActuatorCommand<double> command{};   ///< saturated commands of the core autopilot
-  AttitudeReference<double> reference{};       ///< what the autopilot tracked
-  int segment{0};                              ///< active leg (0 for a field)
-  Vec3<double> track_error_m{Vec3<double>::Zero()};  ///< x_e (field: distance flown), y_e, z_e [m]
-  double v_e_m2{0.0};                          ///< (y_e^2 + z_e^2) / 2 [m^2]
-  bool finished{false};                        ///< last waypoint reached / path length flown
-  bool diverged{false};                        ///< a guidance divergence monitor fired
-  const char* status{"ok"};                    ///< guidance status name
-};
-
-/// The core tick: PathFollower (LOS + Autopilot) on a waypoint path, or a line/orbit field
-/// feeding the same Autopilot.
-class TickSource {
- public:
-  TickSource(const Scenario& s, const Path& path) : scenario_(s) {
-    if (s.path_source == PathSource::kPathField) {
-      const auto& f = s.path_field;
-      const Vec3<double> origin(f.origin_ned_m.x(), f.origin_ned_m.y(), f.depth_m);
-      if (f.shape == FieldShape::kLine) {
-        requireOk(line_.setParams(lineFieldParams(s)), "path_field parameters");
-        requireOk(line_.setLine(origin, f.course_rad), "path_field line");
-      } else {
-        requireOk(orbit_.setParams(orbitFieldParams(s)), "path_field parameters");
-        requireOk(orbit_.setOrbit(origin, f.radius_m,
-                                f.clockwise ? OrbitDirection::kClockwise : OrbitDirection::kCounterClockwise),
-                "path_field orbit");
-      }
-      requireOk(autopilot_.setParams(autopilotParams(s)), "control parameters");
-      return;
-    }
-    follower_ = std::make_unique<Follower>();  // large: on the heap
-    PathFollowerParams<double> p;
-    p.guidance = losParams(s);
-    p.control = autopilotParams(s);
-    requireOk(follower_->setParams(p), "guidance or control parameters");
-    requireOk(follower_->setPath(path), "guidance path");
-  }
-
-  /// @param sway_mps body-y velocity over ground, for the fields' course-to-heading conversion [m/s]
-  Tick update(const NavState<double>& nav, double sway_mps, double flown_m, double dt_s) {
-    Tick t;
-    if (follower_) {
-      const PathFollowerOutput<double> o = follower_->update(nav, dt_s);
-      const LosOutput<double>& g = o.guidance;
-      t.command = o.command;
-      t.reference = o.reference;
-      t.segment = static_cast<int>(g.segment);
-      t.track_error_m = Vec3<double>(g.along_track_m, g.cross_track_m, g.vertical_track_m);
-      t.v_e_m2 = g.lyapunov;
-      t.finished = g.finished;
-      t.diverged = g.track_error_exceeded || g.progress_stalled;
-      t.status = auvlos::toString(o.status);
-      return t;
-    }
-    const auto& f = scenario_.path_field;
-    const PathFieldOutput<double> o = f.shape == FieldShape::kLine ? line_.compute(nav.pos_ned)
-                                                                   : orbit_.compute(nav.pos_ned);
-    t.reference.heading_rad = headingForCourse(o.course_rad, nav.surge_mps, sway_mps);
-    t.reference.pitch_rad = o.pitch_rad;
-    t.reference.depth_m = f.depth_m;
-    t.reference.speed_mps = scenario_.speed_mps;
-    t.command = autopilot_.update(t.reference, nav, dt_s);
-    t.track_error_m = Vec3<double>(flown_m, o.cross_track_m, o.depth_error_m);
-    t.v_e_m2 = 0.5 * (o.cross_track_m * o.cross_track_m + o.depth_error_m * o.depth_error_m);
-    t.finished = flown_m >= f.length_m;
-    const Status st = o.status != Status::kOk ? o.status : t.command.status;
-    t.status = t.finished ? "finished" : auvlos::toString(st);
-    return t;
-  }
-
- private:
-  const Scenario& scenario_;
-  std::unique_ptr<Follower> follower_;
-  LineField<double> line_{};
-  OrbitField<double> orbit_{};
-  Autopilot<double> autopilot_{};
-};
-
 /// The navigation state the tick sees, from the plant state.
 NavState<double> navOf(const PlantState& x) {
   NavState<double> nav;
@@ -147,6 +65,7 @@ NavState<double> navOf(const PlantState& x) {
   nav.pitch_rad = x.eta[4];
   nav.heading_rad = x.eta[5];
   nav.surge_mps = x.nu[0];
+  nav.sway_mps = x.nu[1];
   nav.pitch_rate_radps = x.nu[4];
   nav.yaw_rate_radps = x.nu[5];
   return nav;
@@ -180,24 +99,27 @@ void countNav(Summary& sum, const NavCheck<double>& nav, bool fault_active) {
   sum.nav_held_ticks += nav.action == NavAction::kHold ? 1 : 0;
 }
 
-TickSample sampleOf(double t_s, const PlantState& x, const Tick& ref, const NavCheck<double>& nav) {
-  const auvlos::ActuatorCommand<double>& c = ref.command;
+TickSample sampleOf(double t_s, const PlantState& x, const NavState<double>& nav_sample,
+                    const MissionOutput<double>& o) {
+  const auvlos::ActuatorCommand<double>& c = o.command;
+  const LosOutput<double>& g = o.guidance;
   TickSample smp;
   smp.t_s = t_s;
   smp.eta = x.eta;
   smp.nu = x.nu;
   smp.actuators = Vec3<double>(x.rudder_rad, x.stern_plane_rad, x.rpm);
   smp.commands = Vec3<double>(c.rudder_rad, c.stern_plane_rad, c.rpm);
-  smp.psi_d_rad = ref.reference.heading_rad;
+  smp.psi_d_rad = o.reference.heading_rad;
   smp.theta_d_rad = c.pitch_cmd_rad;  // from guidance, or from depth hold
-  smp.u_d_mps = ref.reference.speed_mps;
-  smp.segment = ref.segment;
-  smp.track_error_m = ref.track_error_m;
-  smp.v_e_m2 = ref.v_e_m2;
-  smp.status = ref.status;
-  smp.nav_health = auvlos::toString(nav.health);
-  smp.nav_action = auvlos::toString(nav.action);
-  smp.nav_fix_age_s = nav.fix_age_s;
+  smp.u_d_mps = o.reference.speed_mps;
+  smp.segment = static_cast<int>(g.segment);
+  smp.track_error_m = Vec3<double>(g.along_track_m, g.cross_track_m, g.vertical_track_m);
+  smp.v_e_m2 = g.lyapunov;
+  smp.status = auvlos::toString(o.status);
+  smp.nav_health = auvlos::toString(o.navigation.health);
+  smp.nav_action = auvlos::toString(o.navigation.action);
+  smp.nav_fix_age_s = o.navigation.fix_age_s;
+  smp.nav = nav_sample;
   return smp;
 }
 
@@ -242,10 +164,11 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   CurrentModelParams cp = s.current;
   cp.seed = s.sim.seed;
   CurrentModel current(cp);
-  TickSource tick(s, path);
+  const auto mission = std::make_unique<SimMission>();  // large: on the heap
+  if (const auto refused = setUpMission(s, path, *mission)) {
+    throw std::invalid_argument(refused->key + ": " + refused->what);
+  }
   NavFaultInjector nav_source(s.navigation, s.sim.seed);
-  NavMonitor<double> nav_monitor;
-  requireOk(nav_monitor.setParams(s.navigation.monitor), "navigation.monitor");
 
   const double dt = s.sim.dt_s;
   const auto steps_per_log = static_cast<long>(std::max(1.0, std::round(1.0 / (s.sim.log_rate_hz * dt))));
@@ -262,38 +185,40 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const double t = static_cast<double>(k) * dt;
     const PlantState& x = plant.state();
     const Vec3<double> pos = x.eta.head<3>();
-    // Navigation: truth -> noise and faults -> health check -> what the tick sees. On kHold
-    // the non-finite sample itself goes in and the core holds its last valid command.
+    // Navigation: truth -> noise and faults -> the core's tick (health check, path source,
+    // controllers) -> commands.
     const NavState<double> nav_sample = nav_source.sample(t, navOf(x));
-    const NavCheck<double> nav = nav_monitor.update(nav_sample, dt);
-    const Tick ref = tick.update(nav.action == NavAction::kHold ? nav_sample : nav.nav, x.nu[1], flown_m, dt);
+    const MissionOutput<double> out = mission->update(nav_sample, dt);
+    const NavCheck<double>& nav = out.navigation;
     countNav(sum, nav, nav_source.faultActive(t));
-    const ActuatorCommand cmd = plantCommand(ref.command);
-    const bool switched = ref.segment != last_segment;
+    const ActuatorCommand cmd = plantCommand(out.command);
+    const int segment = static_cast<int>(out.guidance.segment);
+    const bool finished = out.guidance.finished;
+    const bool switched = segment != last_segment;
     switches += switched ? 1 : 0;
-    last_segment = ref.segment;
-    const double y_e = ref.track_error_m[1];
-    const double z_e = ref.track_error_m[2];
+    last_segment = segment;
+    const double y_e = out.guidance.cross_track_m;
+    const double z_e = out.guidance.vertical_track_m;
     // Capture is re-armed on every leg: a corner's transient (the new leg's cross-track at the
     // switch) is the path's geometry, not a tracking error; from the leg's capture on, every
     // tick counts, overshoots included.
     // Re-armed too when a jumped navigation track is taken over: the guidance re-captures.
     leg_captured = leg_captured && !switched && nav.health != NavHealth::kJumpAccepted;
-    if (!leg_captured && std::fabs(y_e) < s.guidance.capture_m && std::fabs(z_e) < s.guidance.capture_m) {
+    if (!leg_captured && std::fabs(y_e) < s.capture_m && std::fabs(z_e) < s.capture_m) {
       leg_captured = true;
       if (!sum.captured) {
         sum.captured = true;
         sum.capture_time_s = t;
       }
     }
-    if (leg_captured && !ref.finished) {
+    if (leg_captured && !finished) {
       cross.add(y_e);
       vertical.add(z_e);
     }
     bool last = true;
-    if (ref.finished) {
+    if (finished) {
       status = MissionStatus::kCompleted;
-    } else if (ref.diverged) {
+    } else if (out.guidance.track_error_exceeded || out.guidance.progress_stalled) {
       status = MissionStatus::kDivergence;
     } else if (options.stop != nullptr && *options.stop != 0) {
       status = MissionStatus::kInterrupted;
@@ -303,11 +228,11 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       last = false;
     }
     if (last || k % steps_per_log == 0) {
-      observer.onSample(sampleOf(t, x, ref, nav));
+      observer.onSample(sampleOf(t, x, nav_sample, out));
     }
     if (last) {
       sum.sim_time_s = t;
-      sum.waypoints_reached = switches + (ref.finished && s.path_source != PathSource::kPathField ? 1 : 0);
+      sum.waypoints_reached = switches + (finished && s.path_source != PathSource::kPathField ? 1 : 0);
       if (s.path_source == PathSource::kPathField) {
         sum.final_position_error_m = std::hypot(y_e, z_e);
       } else {

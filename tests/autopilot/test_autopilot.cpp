@@ -107,7 +107,7 @@ TEST_CASE("a rejected parameter set leaves the autopilot unchanged", "[autopilot
   bad.speed.rpm_limit = -1.0;          // ... and an invalid one in the last stage
   CHECK(b.setParams(bad) == Status::kInvalidParameter);
   auvlos::AttitudeReference<double> ref;
-  ref.heading_rad = 0.4;
+  ref.heading_rad = 0.005;  // small enough that neither gain saturates the rudder
   ref.speed_mps = 1.3;
   for (int i = 0; i < 20; ++i) {
     const auto ca = a.update(ref, cruising<double>(), 0.02);

@@ -162,8 +162,11 @@ static void badInput(void) {
   CHECK(bad.heading_cmd_rad == good.heading_cmd_rad);
 
   /* Invalid parameters are rejected and the previous ones stay in force: after the same
-   * inputs the state that saw them gives exactly the twin's output. */
+   * inputs the state that saw them gives exactly the twin's output. The same inputs include
+   * the held NaN sample: its time is carried over to the next tick. */
   CHECK(auvlos_step(&twin, &nav, kDt, &a) == AUVLOS_OK);
+  nav.east_m = (auvlos_real_t)NAN;
+  CHECK(auvlos_step(&twin, &nav, kDt, &a) == AUVLOS_NON_FINITE_INPUT);
   auvlos_default_params(&p);
   p.lookahead_h_m = -1;
   CHECK(auvlos_set_params(&s, &p) == AUVLOS_INVALID_PARAMETER);
@@ -177,7 +180,7 @@ static void badInput(void) {
   p.smc_tanh_boundary_layer = 2;
   CHECK(auvlos_set_params(&s, &p) == AUVLOS_INVALID_PARAMETER);
   CHECK(auvlos_set_params(&s, NULL) == AUVLOS_INVALID_PARAMETER);
-  nav = navAt(20, -4, 5.5, -0.2);
+  nav = navAt(12.1, 3.1, 6, -0.2);
   CHECK(auvlos_step(&s, &nav, kDt, &a) == AUVLOS_OK);
   CHECK(auvlos_step(&twin, &nav, kDt, &b) == AUVLOS_OK);
   CHECK(a.rudder_rad == b.rudder_rad && a.stern_plane_rad == b.stern_plane_rad);
@@ -185,6 +188,10 @@ static void badInput(void) {
 
   /* A parameter change changes the output: a longer look-ahead steers less hard.
    * 4 m to port of leg 0: heading +atan(4 / D) towards it. */
+  CHECK(auvlos_init(&s) == AUVLOS_OK); /* fresh states: the first fix is taken as it is */
+  CHECK(auvlos_init(&twin) == AUVLOS_OK);
+  CHECK(setUpMission(&s) == AUVLOS_OK);
+  CHECK(setUpMission(&twin) == AUVLOS_OK);
   auvlos_default_params(&p);
   p.lookahead_h_m = 20;
   CHECK(auvlos_set_params(&s, &p) == AUVLOS_OK);

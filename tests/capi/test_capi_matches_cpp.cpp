@@ -1,5 +1,5 @@
 // The C API against the C++ core: the same mission, parameters and navigation inputs go
-// through auvlos_step and through PathFollower directly; every output must be bit-equal.
+// through auvlos_step and through Mission directly; every output must be bit-equal.
 // The C++ parameters are set here by hand from the C field names, so the test also checks
 // the C API's parameter mapping.
 #include <catch2/catch.hpp>
@@ -9,13 +9,13 @@
 #include <limits>
 
 #include "auvlos/auvlos.h"
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 
 namespace {
 
 using Real = auvlos_real_t;
-using Follower = auvlos::PathFollower<Real, AUVLOS_MAX_WAYPOINTS>;
-using Params = auvlos::PathFollowerParams<Real>;
+using Follower = auvlos::Mission<Real, AUVLOS_MAX_WAYPOINTS>;
+using Params = auvlos::MissionParams<Real>;
 
 struct Waypoint {
   Real north_m, east_m, down_m, speed_mps;
@@ -38,6 +38,7 @@ auvlos_nav_t navOf(int k) {
   n.surge_mps = static_cast<Real>(1.2 + 0.2 * std::sin(0.11 * k));
   n.pitch_rate_radps = static_cast<Real>(0.02 * std::cos(t));
   n.yaw_rate_radps = static_cast<Real>(0.05 * std::sin(0.9 * t));
+  n.sway_mps = static_cast<Real>(0.1 * std::sin(0.3 * t));
   if (k % 37 == 36) {
     n.east_m = std::numeric_limits<Real>::quiet_NaN();
   }
@@ -55,11 +56,12 @@ auvlos::NavState<Real> toCpp(const auvlos_nav_t& n) {
   s.surge_mps = n.surge_mps;
   s.pitch_rate_radps = n.pitch_rate_radps;
   s.yaw_rate_radps = n.yaw_rate_radps;
+  s.sway_mps = n.sway_mps;
   return s;
 }
 
 /// Every C output field equals the C++ field it reports, bit for bit.
-void requireSame(const auvlos_output_t& c, const auvlos::PathFollowerOutput<Real>& o, int k) {
+void requireSame(const auvlos_output_t& c, const auvlos::MissionOutput<Real>& o, int k) {
   INFO("tick " << k);
   const auvlos::LosOutput<Real>& g = o.guidance;
   const auvlos::ActuatorCommand<Real>& a = o.command;
@@ -106,7 +108,7 @@ int compareRun(const auvlos_params_t& c_params, const Params& cpp_params) {
     const auvlos_nav_t nav = navOf(k);
     auvlos_output_t out;
     const auvlos_status_t s = auvlos_step(&state, &nav, dtOf(k), &out);
-    const auvlos::PathFollowerOutput<Real> ref = follower.update(toCpp(nav), dtOf(k));
+    const auvlos::MissionOutput<Real> ref = follower.update(toCpp(nav), dtOf(k));
     REQUIRE(s == out.status);
     requireSame(out, ref, k);
     valid += auvlos::isValid(ref.status) ? 1 : 0;
@@ -116,7 +118,7 @@ int compareRun(const auvlos_params_t& c_params, const Params& cpp_params) {
 
 }  // namespace
 
-TEST_CASE("the C API gives bit-equal outputs to PathFollower with the default parameters",
+TEST_CASE("the C API gives bit-equal outputs to Mission with the default parameters",
           "[capi]") {
   auvlos_params_t c;
   auvlos_default_params(&c);
@@ -124,7 +126,7 @@ TEST_CASE("the C API gives bit-equal outputs to PathFollower with the default pa
   CHECK(valid > 500);  // most ticks are valid: the comparison is not of held outputs only
 }
 
-TEST_CASE("the C API gives bit-equal outputs to PathFollower with ILOS ALOS LQR and depth hold",
+TEST_CASE("the C API gives bit-equal outputs to Mission with ILOS ALOS LQR and depth hold",
           "[capi]") {
   auvlos_params_t c;
   auvlos_default_params(&c);

@@ -154,7 +154,7 @@ TEMPLATE_TEST_CASE("depth hold commands nose down when shallow and nose up when 
   d.reset();
   const auto far = d.update(T(0), T(500), T(0.02));
   CHECK(far.saturated);
-  CHECK_THAT(double(far.pitch_cmd_rad), WithinAbs(0.35, 1e-6));
+  CHECK_THAT(double(far.pitch_cmd_rad), WithinAbs(20.0 * 3.14159265358979323846 / 180.0, 1e-6));  // the 20 deg default
 }
 
 TEMPLATE_TEST_CASE("depth hold parameters act and bad input is held", "[control][depth]", float, double) {

@@ -114,6 +114,8 @@ TEMPLATE_TEST_CASE("lqr heading converges on the nominal and on a mismatched nom
                    float, double) {
   using T = TestType;
   auvlos::LqrHeading<T> c;
+  CHECK(c.update(T(0.1), T(0), T(0), T(0.02)).status == auvlos::Status::kNotInitialized);  // made without a design
+  REQUIRE(c.setParams({}) == auvlos::Status::kOk);
   REQUIRE(c.dareIterations() > 0);
   // The design model closed with the gain is stable.
   const auto m = auvlos::discretizeNomotoHeading(0.25, 1.0, 0.02);

@@ -1,4 +1,4 @@
-// The firmware images' guidance-and-control tick (the core PathFollower with the firmware
+// The firmware images' guidance-and-control tick (the core Mission with the firmware
 // parameters, common/gnc_config.hpp) against hand-worked geometry of the demo mission
 // (w0 = (0,0,5), w1 = (40,0,5), w2 = (40,40,10), w3 = (0,40,10); look-ahead 8 m on both
 // axes, pitch commands within 0.35 rad).
@@ -15,11 +15,15 @@ using Catch::Matchers::WithinAbs;
 namespace {
 
 template <class T>
-Follower<T> demoLoop() {
-  static Mission<T> mission;  // static: the test is about the loop, not stack usage
+GncMission<T> demoLoop() {
+  static MissionPath<T> mission;  // static: the test is about the loop, not stack usage
   REQUIRE(makeDemoMission(mission) == auvlos::Status::kOk);
-  Follower<T> loop;
-  REQUIRE(loop.setParams(firmwareParams<T>()) == auvlos::Status::kOk);
+  GncMission<T> loop;
+  // The probes below jump about the mission to test the geometry; the navigation check
+  // (tested in tests/mission) is opened far enough to take every probe as a fix.
+  auvlos::MissionParams<T> p = tableParams<T>();
+  p.navigation.max_speed_mps = T(1e4);
+  REQUIRE(loop.setParams(p) == auvlos::Status::kOk);
   REQUIRE(loop.setPath(mission) == auvlos::Status::kOk);
   return loop;
 }
@@ -34,8 +38,8 @@ struct TickResult {
 };
 
 template <class T>
-TickResult<T> tick(Follower<T>& loop, const auvlos::NavState<T>& nav) {
-  const auvlos::PathFollowerOutput<T> o = loop.update(nav, kControlPeriodS<T>);
+TickResult<T> tick(GncMission<T>& loop, const auvlos::NavState<T>& nav) {
+  const auvlos::MissionOutput<T> o = loop.update(nav, kControlPeriodS<T>);
   return TickResult<T>{o.command.rudder_rad,       o.command.stern_plane_rad, o.command.rpm,
                  o.guidance.heading_rad,     o.guidance.pitch_rad,      o.guidance.cross_track_m,
                  o.guidance.vertical_track_m, o.guidance.lyapunov,      o.guidance.segment,
@@ -55,7 +59,7 @@ auvlos::NavState<T> at(T north, T east, T down) {
 TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[firmware]", float,
                    double) {
   using T = TestType;
-  Follower<T> loop = demoLoop<T>();
+  GncMission<T> loop = demoLoop<T>();
   const double tol = 1e-5;
 
   const TickResult<T> on_path = tick(loop, at(T(10), T(0), T(5)));
@@ -79,7 +83,7 @@ TEMPLATE_TEST_CASE("on the first leg the commands follow the LOS geometry", "[fi
 
 TEMPLATE_TEST_CASE("a non-finite sample holds the last command", "[firmware]", float, double) {
   using T = TestType;
-  Follower<T> loop = demoLoop<T>();
+  GncMission<T> loop = demoLoop<T>();
   const TickResult<T> good = tick(loop, at(T(12), T(3), T(6)));
   const TickResult<T> bad = tick(loop, at(std::numeric_limits<T>::quiet_NaN(), T(3), T(6)));
   CHECK(bad.status == auvlos::Status::kNonFiniteInput);
@@ -92,7 +96,7 @@ TEMPLATE_TEST_CASE("a non-finite sample holds the last command", "[firmware]", f
 TEMPLATE_TEST_CASE("crossing end planes switches one segment per tick then finishes",
                    "[firmware]", float, double) {
   using T = TestType;
-  Follower<T> loop = demoLoop<T>();
+  GncMission<T> loop = demoLoop<T>();
   // Past w1 and even past the end plane of leg 1 -> 2: still only one switch.
   CHECK(tick(loop, at(T(41), T(41), T(10))).segment == 1);
   CHECK(tick(loop, at(T(41), T(41), T(10))).segment == 2);
@@ -106,8 +110,8 @@ TEMPLATE_TEST_CASE("crossing end planes switches one segment per tick then finis
 TEMPLATE_TEST_CASE("every table row gives commands within the actuator limits", "[firmware]",
                    float, double) {
   using T = TestType;
-  Follower<T> loop = demoLoop<T>();
-  const auvlos::PathFollowerParams<T> limits = firmwareParams<T>();
+  GncMission<T> loop = demoLoop<T>();
+  const auvlos::MissionParams<T> limits = firmwareParams<T>();
   for (const TableInput& row : kTableInputs) {
     const TickResult<T> out = tick(loop, toNavState<T>(row));
     CHECK(std::fabs(out.rudder_rad) <= limits.control.heading_smc.rudder_limit_rad);

@@ -31,7 +31,7 @@ bool floatsAgree(float a, float b, const Tolerance& tol) {
 }  // namespace
 
 TEST_CASE("a formatted row parses back to the same values", "[firmware]") {
-  auvlos::PathFollowerOutput<float> out;
+  auvlos::MissionOutput<float> out;
   out.command.rudder_rad = -0.4F;
   out.command.rpm = 1300.0F;
   out.guidance.heading_rad = 3.1415925F;

@@ -1,4 +1,4 @@
-// Fuzz target: the whole guidance-and-control tick, PathFollower<T, N>, for float and double,
+// Fuzz target: the whole guidance-and-control tick, Mission<T, N>, for float and double,
 // fed arbitrary parameters, waypoint paths, navigation samples and time steps.
 //
 // Input (decoded with FuzzInput, see fuzz_input.hpp): byte 0 picks the scalar (even: float,
@@ -19,13 +19,13 @@
 //  - a rejected setParams/setPath changes nothing: a shadow follower that receives only the
 //    accepted calls must produce bit-identical outputs for the rest of the input. (After an
 //    accepted setParams the shadow is made a copy of the follower rather than given the same
-//    call: PathFollower::setParams solves two Riccati equations, the dominant cost here.)
+//    call: with the LQR heading law, Mission::setParams solves a Riccati equation.)
 #include "fuzz_input.hpp"
 
 #include <cmath>
 #include <cstring>
 
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "autopilot/kinematic_vehicle.hpp"
 
 namespace {
@@ -55,8 +55,8 @@ void decodeAxis(FuzzInput& in, auvlos::LosAxisLaw<T>& a) {
 
 /// Every field of both parameter structs, starting from the documented defaults.
 template <class T>
-auvlos::PathFollowerParams<T> decodeParams(FuzzInput& in) {
-  auvlos::PathFollowerParams<T> p;
+auvlos::MissionParams<T> decodeParams(FuzzInput& in) {
+  auvlos::MissionParams<T> p;
   auvlos::LosParams<T>& g = p.guidance;
   g.lookahead_h_m = in.scalar(g.lookahead_h_m);
   g.lookahead_v_m = in.scalar(g.lookahead_v_m);
@@ -151,7 +151,7 @@ bool namedStatus(auvlos::Status s) {
 }
 
 template <class T>
-bool outputFinite(const auvlos::PathFollowerOutput<T>& o) {
+bool outputFinite(const auvlos::MissionOutput<T>& o) {
   const auvlos::LosOutput<T>& g = o.guidance;
   return auvlos::allFinite(g.heading_rad, g.pitch_rad, g.speed_mps, g.path_azimuth_rad,
                            g.path_elevation_rad, g.along_track_m, g.cross_track_m,
@@ -172,7 +172,7 @@ bool sameCommand(const auvlos::ActuatorCommand<T>& a, const auvlos::ActuatorComm
 }
 
 template <class T>
-bool sameOutput(const auvlos::PathFollowerOutput<T>& a, const auvlos::PathFollowerOutput<T>& b) {
+bool sameOutput(const auvlos::MissionOutput<T>& a, const auvlos::MissionOutput<T>& b) {
   const auvlos::LosOutput<T>& g = a.guidance;
   const auvlos::LosOutput<T>& h = b.guidance;
   return g.heading_rad == h.heading_rad && g.pitch_rad == h.pitch_rad && g.speed_mps == h.speed_mps &&
@@ -221,7 +221,7 @@ class TickFuzzer {
   }
 
  private:
-  using Follower = auvlos::PathFollower<T, kCapacity>;
+  using Follower = auvlos::Mission<T, kCapacity>;
 
   /// A default-constructed follower, made once: construction solves the default LQR's
   /// Riccati equation (milliseconds), a copy costs nothing and starts from the same state.
@@ -246,7 +246,7 @@ class TickFuzzer {
     return nav;
   }
 
-  void setParams(const auvlos::PathFollowerParams<T>& p) {
+  void setParams(const auvlos::MissionParams<T>& p) {
     const auvlos::Status s = follower_.setParams(p);
     AUVLOS_FUZZ_CHECK(namedStatus(s));
     if (s == auvlos::Status::kOk) {
@@ -270,9 +270,9 @@ class TickFuzzer {
 
   void tick(const auvlos::NavState<T>& nav, T dt_s) {
     ++ticks_;
-    const auvlos::PathFollowerOutput<T> before = follower_.lastOutput();
-    const auvlos::PathFollowerOutput<T> out = follower_.update(nav, dt_s);
-    const auvlos::PathFollowerOutput<T> shadow_out = shadow_.update(nav, dt_s);
+    const auvlos::MissionOutput<T> before = follower_.lastOutput();
+    const auvlos::MissionOutput<T> out = follower_.update(nav, dt_s);
+    const auvlos::MissionOutput<T> shadow_out = shadow_.update(nav, dt_s);
 
     AUVLOS_FUZZ_CHECK(namedStatus(out.status) && namedStatus(out.guidance.status) &&
                       namedStatus(out.command.status));
@@ -292,7 +292,7 @@ class TickFuzzer {
   }
 
   /// Limits of the accepted parameters on a fresh output.
-  void checkFresh(const auvlos::PathFollowerOutput<T>& out) const {
+  void checkFresh(const auvlos::MissionOutput<T>& out) const {
     AUVLOS_FUZZ_CHECK(configured_);
     const auvlos::AutopilotParams<T>& c = accepted_.control;
     const T rudder_limit = c.heading_law == auvlos::HeadingLaw::kLqr ? c.heading_lqr.rudder_limit_rad
@@ -312,7 +312,7 @@ class TickFuzzer {
   }
 
   /// Move the reduced vehicle with the commands; restart it at the path's start if it blew up.
-  void fly(const auvlos::PathFollowerOutput<T>& out, T dt_s) {
+  void fly(const auvlos::MissionOutput<T>& out, T dt_s) {
     const T dt = auvlos::isFinite(dt_s) && dt_s > T(0) && dt_s < T(1) ? dt_s : kDefaultDt<T>;
     vehicle_.step(out.command, dt, 2);
     if (!auvlos::isFinite(vehicle_.nav) || vehicle_.nav.pos_ned.norm() > T(1e6)) {
@@ -326,7 +326,7 @@ class TickFuzzer {
   FuzzInput& in_;
   Follower follower_;                           // receives every call
   Follower shadow_;                             // receives only the calls the follower accepted
-  auvlos::PathFollowerParams<T> accepted_{};    // parameters last accepted
+  auvlos::MissionParams<T> accepted_{};    // parameters last accepted
   bool configured_{false};                      // setParams has succeeded once
   test_vehicle::Vehicle<T> vehicle_{};          // default navigation source
   int ticks_{0};                                // ticks of this input

@@ -26,7 +26,7 @@ inline void note() noexcept {
 
 #include <catch2/catch.hpp>
 
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "auvlos/guidance/los_guidance.hpp"
 #include "autopilot/kinematic_vehicle.hpp"
 
@@ -169,15 +169,15 @@ struct Tick {
   }
 };
 
-/// The whole guidance-and-control tick (PathFollower) flying a reduced vehicle model.
+/// The whole guidance-and-control tick (Mission) flying a reduced vehicle model.
 template <class T>
 struct FullTick {
-  auvlos::PathFollower<T, 16> follower{};
+  auvlos::Mission<T, 16> follower{};
   test_vehicle::Vehicle<T> vehicle{};
   T sink{T(0)};
 
   bool setUp(auvlos::HeadingLaw heading_law, auvlos::VerticalControl vertical) {
-    auvlos::PathFollowerParams<T> p;
+    auvlos::MissionParams<T> p;
     p.guidance.horizontal.law = auvlos::LosLaw::kAdaptive;
     p.guidance.horizontal.adaptive_gain = T(0.002);
     p.control.heading_law = heading_law;
@@ -193,7 +193,7 @@ struct FullTick {
   }
 
   void step(T dt_s) noexcept {
-    const auvlos::PathFollowerOutput<T> out = follower.update(vehicle.nav, dt_s);
+    const auvlos::MissionOutput<T> out = follower.update(vehicle.nav, dt_s);
     vehicle.step(out.command, dt_s, 1);
     if (out.guidance.finished) {
       follower.reset();

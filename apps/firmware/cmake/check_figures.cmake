@@ -7,7 +7,7 @@
 # Figures:
 #  core_text_bytes, core_data_bytes, core_bss_bytes   arm-none-eabi-size of the core object
 #  stack_static_max_frame_bytes   largest frame in the core object's -fstack-usage file
-#  stack_static_tick_frame_bytes  frame of PathFollower::update itself (callees not included)
+#  stack_static_tick_frame_bytes  frame of Mission::update itself (callees not included)
 #  tick_stack_painted_bytes       deepest stack of one tick under QEMU, libm included
 #  tick_instructions_max/_mean    instructions per tick under QEMU -icount shift=0
 cmake_policy(VERSION 3.16)
@@ -53,7 +53,7 @@ foreach(line IN LISTS su_lines)
       set(max_frame ${frame})
       set(max_frame_fn "${fn}")
     endif()
-    if(fn MATCHES "PathFollower<T, N>::update\\(")
+    if(fn MATCHES "Mission<T, N>::update\\(")
       set(tick_frame ${frame})
     endif()
   endif()

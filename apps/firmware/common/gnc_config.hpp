@@ -1,6 +1,6 @@
 /// @file
 /// Configuration of the auvlos firmware images. The tick itself is the core's
-/// `auvlos::PathFollower` (include/auvlos/autopilot/path_follower.hpp): LOS guidance with
+/// `auvlos::Mission` (include/auvlos/mission/mission.hpp): LOS guidance with
 /// waypoint switching -> heading and pitch sliding-mode control -> speed control, in ONE place
 /// for the simulator, the replay tool, the C API and these images. The example image, the
 /// semihosting test image and the host table program all run it, so the host-vs-target
@@ -12,7 +12,7 @@
 
 #include <cstddef>
 
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "auvlos/path/waypoint_path.hpp"
 #include "auvlos/types.hpp"
 
@@ -21,12 +21,13 @@ namespace auvlos::firmware {
 /// Waypoint capacity of the firmware mission.
 inline constexpr std::size_t kMissionCapacity = 8;
 
+/// The waypoints of a firmware mission.
 template <class T>
-using Mission = WaypointPath<T, kMissionCapacity>;
+using MissionPath = WaypointPath<T, kMissionCapacity>;
 
-/// The guidance-and-control tick of the images.
+/// The guidance-and-control tick of the images: the core's Mission.
 template <class T>
-using Follower = PathFollower<T, kMissionCapacity>;
+using GncMission = auvlos::Mission<T, kMissionCapacity>;
 
 /// Control period dt of the fixed-rate loop [s] (10 Hz).
 template <class T>
@@ -35,8 +36,8 @@ inline constexpr T kControlPeriodS = T(0.1);
 /// Parameters of the demo vehicle: 8 m look-ahead on both axes, pitch commands within
 /// 0.35 rad (20 deg); SMC heading, LOS pitch (no depth hold), the rest the core defaults.
 template <class T>
-PathFollowerParams<T> firmwareParams() noexcept {
-  PathFollowerParams<T> p;
+MissionParams<T> firmwareParams() noexcept {
+  MissionParams<T> p;
   p.guidance.lookahead_h_m = T(8);
   p.guidance.lookahead_v_m = T(8);
   p.guidance.max_pitch_rad = T(0.35);

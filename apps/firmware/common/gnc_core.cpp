@@ -2,4 +2,4 @@
 // whose size (.text/.data/.bss) and -fstack-usage frames are the committed core figures.
 #include "common/gnc_config.hpp"
 
-template class auvlos::PathFollower<AUVLOS_FW_SCALAR, auvlos::firmware::kMissionCapacity>;
+template class auvlos::Mission<AUVLOS_FW_SCALAR, auvlos::firmware::kMissionCapacity>;

@@ -3,7 +3,7 @@
 ///
 /// The table is a sequence of navigation samples along the mission (starting before w_0,
 /// crossing every end plane, one non-finite sample, ending past the last waypoint), fed in
-/// order into one fresh Follower. Inputs are double literals cast to the build's scalar, so
+/// order into one fresh GncMission. Inputs are double literals cast to the build's scalar, so
 /// host and target start from bit-identical values.
 #pragma once
 
@@ -17,13 +17,25 @@ namespace auvlos::firmware {
 /// Four waypoints in NED [m]: north at 5 m depth, east while descending to 10 m, then west
 /// at 1.0 m/s on the last leg.
 template <class T>
-[[nodiscard]] Status makeDemoMission(Mission<T>& mission) noexcept {
+[[nodiscard]] Status makeDemoMission(MissionPath<T>& mission) noexcept {
   mission.clear();
   Status s = mission.add(Vec3<T>(T(0), T(0), T(5)));
   s = (s == Status::kOk) ? mission.add(Vec3<T>(T(40), T(0), T(5))) : s;
   s = (s == Status::kOk) ? mission.add(Vec3<T>(T(40), T(40), T(10))) : s;
   s = (s == Status::kOk) ? mission.add(Vec3<T>(T(0), T(40), T(10)), T(1)) : s;
   return s;
+}
+
+/// Parameters the table is flown with: the images' own, with the navigation check's credible
+/// speed opened up. The table samples the mission coarsely (5-8 m per row at the 0.1 s period,
+/// tens of metres per second) so that 26 rows cross every end plane; at the default 3 m/s
+/// every row would be a position jump, dead-reckoned, and the rows would test the navigation
+/// check instead of guidance and control. The one non-finite row is still held by the check.
+template <class T>
+MissionParams<T> tableParams() noexcept {
+  MissionParams<T> p = firmwareParams<T>();
+  p.navigation.max_speed_mps = T(100);
+  return p;
 }
 
 /// One row of the input table (SI units, NED, ZYX Euler angles).

@@ -93,7 +93,7 @@ void formatHeader(LineBuffer& line, std::size_t rows) noexcept {
 
 /// One row line of the table.
 template <class T>
-void formatRow(LineBuffer& line, std::size_t index, const PathFollowerOutput<T>& out) noexcept {
+void formatRow(LineBuffer& line, std::size_t index, const MissionOutput<T>& out) noexcept {
   const LosOutput<T>& g = out.guidance;
   const ActuatorCommand<T>& c = out.command;
   const T values[kTableColumnCount] = {c.rudder_rad,     c.stern_plane_rad,  c.rpm,

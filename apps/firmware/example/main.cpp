@@ -2,7 +2,7 @@
 //
 //  - SysTick interrupts at kControlRateHz and only raises a flag; the loop runs in thread
 //    mode, so a slow tick can never nest and an overrun is counted, not hidden.
-//  - Each tick: read navigation, one PathFollower::update of the core (waypoint switching,
+//  - Each tick: read navigation, one Mission::update of the core (waypoint switching,
 //    LOS, sliding-mode heading and pitch control, speed control), write the saturated
 //    actuator commands. The tick is the core's; this file is only the loop around it.
 //  - Between ticks the core sleeps (WFI).
@@ -27,8 +27,8 @@ volatile std::uint32_t& reg(std::uintptr_t address) noexcept {
 
 volatile bool g_tick_due = false;       // set by SysTick, cleared by the loop
 volatile std::uint32_t g_overruns = 0;  // ticks raised while the previous one was pending
-auvlos::firmware::Follower<board::Scalar> g_loop;    // static storage, not on the stack
-auvlos::firmware::Mission<board::Scalar> g_mission;  // waypoints of the mission
+auvlos::firmware::GncMission<board::Scalar> g_loop;    // static storage, not on the stack
+auvlos::firmware::MissionPath<board::Scalar> g_mission;  // waypoints of the mission
 
 void startControlClock() noexcept {
   reg(kSysTickRvr) = board::kCoreClockHz / board::kControlRateHz - 1u;
@@ -73,7 +73,7 @@ int main() {
       board::reportStatus(auvlos::Status::kNonFiniteInput, g_overruns);
       continue;  // keep the last command on the actuators
     }
-    const auvlos::PathFollowerOutput<Scalar> out = g_loop.update(nav, kControlPeriodS<Scalar>);
+    const auvlos::MissionOutput<Scalar> out = g_loop.update(nav, kControlPeriodS<Scalar>);
     board::writeActuators(out.command.rudder_rad, out.command.stern_plane_rad, out.command.rpm);
     if (out.status != auvlos::Status::kOk) {
       board::reportStatus(out.status, g_overruns);

@@ -24,10 +24,10 @@ template <class T>
 std::vector<std::string> hostTable() {
   std::vector<std::string> lines;
   char storage[kTableLineCapacity];
-  static Follower<T> loop;     // static: zero-initialised storage, as on the target
-  static Mission<T> mission;
+  static GncMission<T> loop;     // static: zero-initialised storage, as on the target
+  static MissionPath<T> mission;
   if (makeDemoMission(mission) != auvlos::Status::kOk ||
-      loop.setParams(firmwareParams<T>()) != auvlos::Status::kOk ||
+      loop.setParams(tableParams<T>()) != auvlos::Status::kOk ||
       loop.setPath(mission) != auvlos::Status::kOk) {
     throw std::runtime_error("demo mission rejected");
   }

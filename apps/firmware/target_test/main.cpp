@@ -1,5 +1,5 @@
 // Semihosting test image: runs the comparison table through the firmware tick on the target
-// (the core PathFollower, common/gnc_config.hpp) and prints it (table_format.hpp), then the figures measured on the way:
+// (the core Mission, common/gnc_config.hpp) and prints it (table_format.hpp), then the figures measured on the way:
 //  - instructions per tick under `qemu-system-arm -icount shift=0`: SysTick clocked from
 //    the 25 MHz board clock (CLKSOURCE = 1) advances once per 40 instructions; each row's
 //    tick runs kRepeats times from the same state, minus the same loop around an empty call;
@@ -18,8 +18,8 @@ extern "C" std::uint32_t __stack_bottom__;
 namespace {
 
 using Scalar = AUVLOS_FW_SCALAR;
-using Loop = auvlos::firmware::Follower<Scalar>;
-using Output = auvlos::PathFollowerOutput<Scalar>;
+using Loop = auvlos::firmware::GncMission<Scalar>;
+using Output = auvlos::MissionOutput<Scalar>;
 using Nav = auvlos::NavState<Scalar>;
 constexpr Scalar kPeriodS = auvlos::firmware::kControlPeriodS<Scalar>;
 
@@ -51,7 +51,7 @@ std::uint32_t elapsedTicks(std::uint32_t start, std::uint32_t end) noexcept {
 
 // Static storage: zero-initialised, and no large objects on the measured stack.
 Loop g_loop;                                     // the loop under test
-auvlos::firmware::Mission<Scalar> g_mission;     // the demonstration mission
+auvlos::firmware::MissionPath<Scalar> g_mission;     // the demonstration mission
 
 void print(const char* text) noexcept { auvlos_fw_semihost_write0(text); }
 
@@ -134,7 +134,7 @@ int main() {
 
   Loop& loop = g_loop;
   if (makeDemoMission(g_mission) != auvlos::Status::kOk ||
-      loop.setParams(firmwareParams<Scalar>()) != auvlos::Status::kOk ||
+      loop.setParams(tableParams<Scalar>()) != auvlos::Status::kOk ||
       loop.setPath(g_mission) != auvlos::Status::kOk) {
     print("error: demo mission rejected\n");
     return 1;

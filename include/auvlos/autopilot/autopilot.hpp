@@ -19,29 +19,11 @@
 #include "auvlos/control/pitch_smc.hpp"
 #include "auvlos/control/speed_controller.hpp"
 #include "auvlos/math/finite.hpp"
+#include "auvlos/nav/nav_state.hpp"
 #include "auvlos/status.hpp"
 #include "auvlos/types.hpp"
 
 namespace auvlos {
-
-/// The navigation state one tick needs, as a navigation filter delivers it.
-template <class T>
-struct NavState {
-  Vec3<T> pos_ned{Vec3<T>::Zero()};  ///< position in NED [m]
-  T roll_rad{T(0)};                  ///< phi [rad]
-  T pitch_rad{T(0)};                 ///< theta, > 0 nose up [rad]
-  T heading_rad{T(0)};               ///< psi, 0 north, > 0 clockwise from above [rad]
-  T surge_mps{T(0)};                 ///< u, body-x velocity through the water or ground [m/s]
-  T pitch_rate_radps{T(0)};          ///< q, body pitch rate [rad/s]
-  T yaw_rate_radps{T(0)};            ///< r, body yaw rate [rad/s]
-};
-
-/// True when every field of a navigation state is finite.
-template <class T>
-bool isFinite(const NavState<T>& nav) noexcept {
-  return isFinite(nav.pos_ned) && allFinite(nav.roll_rad, nav.pitch_rad, nav.heading_rad, nav.surge_mps,
-                                            nav.pitch_rate_radps, nav.yaw_rate_radps);
-}
 
 /// What the controllers are asked to track this tick.
 template <class T>
@@ -69,7 +51,7 @@ template <class T>
 struct AutopilotParams {
   HeadingLaw heading_law{HeadingLaw::kSmc};                 ///< yaw-loop law
   typename HeadingSmc<T>::Params heading_smc{};             ///< used with HeadingLaw::kSmc
-  typename LqrHeading<T>::Params heading_lqr{};             ///< used with HeadingLaw::kLqr
+  LqrHeadingParams<T> heading_lqr{};                        ///< used with HeadingLaw::kLqr
   VerticalControl vertical{VerticalControl::kPitch};        ///< vertical-loop mode
   typename DepthHold<T>::Params depth{};                    ///< used with VerticalControl::kDepth
   typename PitchSmc<T>::Params pitch{};                     ///< pitch SMC
@@ -96,22 +78,48 @@ class Autopilot {
   static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
 
  public:
-  /// Validate and take every stage's parameters; on error nothing changes.
-  /// @return kOk, or the first failing stage's status (kInvalidParameter, kNonFiniteInput,
-  ///         kNotConverged for an LQR whose Riccati iteration did not converge)
-  [[nodiscard]] Status setParams(const AutopilotParams<T>& p) noexcept {
+  /// Range check of every selected stage's parameters. Pure: no controller is configured and
+  /// no LQR design is run (a design that does not converge is reported by setParams).
+  /// @return kOk or kInvalidParameter
+  [[nodiscard]] static Status validate(const AutopilotParams<T>& p) noexcept {
     if (p.heading_law != HeadingLaw::kSmc && p.heading_law != HeadingLaw::kLqr) {
       return Status::kInvalidParameter;
     }
     if (p.vertical != VerticalControl::kPitch && p.vertical != VerticalControl::kDepth) {
       return Status::kInvalidParameter;
     }
-    // Configure copies first so that a failure in a later stage changes nothing.
-    HeadingSmc<T> heading_smc;
-    LqrHeading<T> heading_lqr;
-    DepthHold<T> depth;
-    PitchSmc<T> pitch;
-    SpeedController<T> speed;
+    const bool heading_ok = p.heading_law == HeadingLaw::kSmc
+                                ? HeadingSmc<T>().setParams(p.heading_smc) == Status::kOk
+                                : lqrHeadingParamsValid(p.heading_lqr) &&
+                                      AngleReferenceModel<T>().setParams(p.heading_lqr.reference) == Status::kOk;
+    const bool depth_ok = p.vertical != VerticalControl::kDepth || DepthHold<T>().setParams(p.depth) == Status::kOk;
+    const bool ok = heading_ok && depth_ok && PitchSmc<T>().setParams(p.pitch) == Status::kOk &&
+                    SpeedController<T>().setParams(p.speed) == Status::kOk;
+    return ok ? Status::kOk : Status::kInvalidParameter;
+  }
+
+  /// Validate and take every stage's parameters; on error nothing changes. Only the selected
+  /// heading law is configured, so the LQR design (one DARE solve, unless its gain is given)
+  /// runs only with HeadingLaw::kLqr.
+  ///
+  /// State across a retune: a stage whose structure is unchanged keeps its integrator and
+  /// reference-model state (new gains act from the next update on). Changing the heading law
+  /// restarts the heading loop; changing the vertical mode restarts the depth loop. Pitch and
+  /// speed loops always keep their state.
+  /// @return kOk, or the first failing stage's status (kInvalidParameter, kNonFiniteInput,
+  ///         kNotConverged for an LQR whose Riccati iteration did not converge)
+  [[nodiscard]] Status setParams(const AutopilotParams<T>& p) noexcept {
+    if (validate(p) != Status::kOk) {
+      return Status::kInvalidParameter;
+    }
+    const bool heading_restarts = !configured_ || p.heading_law != params_.heading_law;
+    const bool depth_restarts = !configured_ || p.vertical != params_.vertical;
+    // Configure copies of the live stages first, so that a failure changes nothing.
+    HeadingSmc<T> heading_smc = heading_smc_;
+    LqrHeading<T> heading_lqr = heading_lqr_;
+    DepthHold<T> depth = depth_;
+    PitchSmc<T> pitch = pitch_;
+    SpeedController<T> speed = speed_;
     Status s = p.heading_law == HeadingLaw::kSmc ? heading_smc.setParams(p.heading_smc)
                                                  : heading_lqr.setParams(p.heading_lqr);
     s = s == Status::kOk && p.vertical == VerticalControl::kDepth ? depth.setParams(p.depth) : s;
@@ -119,6 +127,13 @@ class Autopilot {
     s = s == Status::kOk ? speed.setParams(p.speed) : s;
     if (s != Status::kOk) {
       return s;
+    }
+    if (heading_restarts) {
+      heading_smc.reset();
+      heading_lqr.reset();
+    }
+    if (depth_restarts) {
+      depth.reset();
     }
     params_ = p;
     heading_smc_ = heading_smc;
@@ -212,7 +227,7 @@ class Autopilot {
   AutopilotParams<T> params_{};      ///< accepted parameters
   bool configured_{false};           ///< setParams has succeeded once
   HeadingSmc<T> heading_smc_{};      ///< yaw loop, HeadingLaw::kSmc
-  LqrHeading<T> heading_lqr_{};      ///< yaw loop, HeadingLaw::kLqr
+  LqrHeading<T> heading_lqr_{};      ///< yaw loop, HeadingLaw::kLqr (unconfigured otherwise)
   DepthHold<T> depth_{};             ///< depth outer loop, VerticalControl::kDepth
   PitchSmc<T> pitch_{};              ///< pitch loop
   SpeedController<T> speed_{};       ///< propeller loop

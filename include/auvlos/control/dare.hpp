@@ -20,6 +20,18 @@
 #include "auvlos/status.hpp"
 #include "auvlos/types.hpp"
 
+#if defined(AUVLOS_COUNT_DARE_SOLVES)
+// Test instrumentation only (tests/mission): counts the entries into solveDare so a test can
+// show that a mission does no Riccati design unless the LQR heading law is chosen. Never
+// defined in the library or firmware builds, which stay free of global mutable state.
+namespace auvlos::detail {
+inline int dare_solves = 0;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+}  // namespace auvlos::detail
+#define AUVLOS_DARE_SOLVE_ENTERED() (++::auvlos::detail::dare_solves)
+#else
+#define AUVLOS_DARE_SOLVE_ENTERED() static_cast<void>(0)
+#endif
+
 namespace auvlos {
 
 /// Result of `solveDare`.
@@ -61,6 +73,7 @@ template <class T, int Nx, int Nu>
   static_assert(Nx > 0 && Nu > 0, "auvlos: fixed, positive sizes");
   using MatX = Eigen::Matrix<T, Nx, Nx>;
   using MatU = Eigen::Matrix<T, Nu, Nu>;
+  AUVLOS_DARE_SOLVE_ENTERED();
   DareResult<T, Nx, Nu> res;
   if (!isFinite(a) || !isFinite(b) || !isFinite(q) || !isFinite(r) || !isFinite(tolerance)) {
     res.status = Status::kNonFiniteInput;

@@ -35,7 +35,7 @@ class DepthHold {
  public:
   struct Params {
     T look_ahead_m{T(10)};          ///< Δ_z, > 0 [m]: depth error giving 45 deg before the limit
-    T max_pitch_rad{T(0.35)};       ///< θ_max, in (0, π/2) [rad] (about 20 deg)
+    T max_pitch_rad{degToRad(T(20))};  ///< θ_max, in (0, π/2) [rad]
     T integral_gain_1ps{T(0.01)};   ///< k_i, >= 0 [1/s] (0 disables the integral)
   };
 

@@ -39,7 +39,7 @@ class HeadingSmc {
     T switching_gain_radps{T(0.05)};     ///< K_σ, switching gain, >= 0 [rad/s]
     T boundary_layer_radps{T(0.1)};      ///< φ, boundary-layer thickness, > 0 [rad/s]
     BoundaryLayer boundary_layer{BoundaryLayer::kSat};  ///< sat or tanh
-    T rudder_limit_rad{T(0.2618)};       ///< |δ_r| limit, > 0 [rad] (REMUS 100: 15 deg)
+    T rudder_limit_rad{degToRad(T(15))};       ///< |δ_r| limit, > 0 [rad] (REMUS 100: 15 deg)
     typename AngleReferenceModel<T>::Params reference{};  ///< heading reference model
   };
 
@@ -54,7 +54,8 @@ class HeadingSmc {
     Status status{Status::kOk};       ///< kOk; kNonFiniteInput or kInvalidParameter (dt <= 0): held
   };
 
-  HeadingSmc() noexcept { static_cast<void>(setParams(Params{})); }
+  /// The default parameters (valid by construction: a test checks them with setParams). No work is done.
+  HeadingSmc() noexcept : loop_(toGains(Params{}), Params{}.rudder_limit_rad, Params{}.reference) {}
 
   /// Validate and apply; on error nothing changes (all-or-nothing).
   /// @return kOk or kInvalidParameter
@@ -97,7 +98,7 @@ class HeadingSmc {
 
  private:
   Params params_{};                    ///< applied parameters
-  detail::IntegralSmcLoop<T> loop_{};  ///< reference, integral, law
+  detail::IntegralSmcLoop<T> loop_;    ///< reference, integral, law
 };
 
 }  // namespace auvlos

@@ -39,7 +39,7 @@ class PitchSmc {
     T switching_gain_radps{T(0.05)};     ///< K_σ, >= 0 [rad/s]
     T boundary_layer_radps{T(0.1)};      ///< φ, > 0 [rad/s]
     BoundaryLayer boundary_layer{BoundaryLayer::kSat};  ///< sat or tanh
-    T stern_plane_limit_rad{T(0.2618)};  ///< |δ_s| limit, > 0 [rad] (REMUS 100: 15 deg)
+    T stern_plane_limit_rad{degToRad(T(15))};  ///< |δ_s| limit, > 0 [rad] (REMUS 100: 15 deg)
     typename AngleReferenceModel<T>::Params reference{T(0.5), T(1), T(0.0873), T(0.1)};  ///< θ reference
   };
 
@@ -54,7 +54,8 @@ class PitchSmc {
     Status status{Status::kOk};           ///< kOk; kNonFiniteInput or kInvalidParameter (dt <= 0): held
   };
 
-  PitchSmc() noexcept { static_cast<void>(setParams(Params{})); }
+  /// The default parameters (valid by construction: a test checks them with setParams). No work is done.
+  PitchSmc() noexcept : loop_(toGains(Params{}), Params{}.stern_plane_limit_rad, Params{}.reference) {}
 
   /// Validate and apply; on error nothing changes. @return kOk or kInvalidParameter
   [[nodiscard]] Status setParams(const Params& p) noexcept {
@@ -107,7 +108,7 @@ class PitchSmc {
 
  private:
   Params params_{};                    ///< applied parameters
-  detail::IntegralSmcLoop<T> loop_{};  ///< reference, integral, law
+  detail::IntegralSmcLoop<T> loop_;    ///< reference, integral, law
 };
 
 }  // namespace auvlos

@@ -48,6 +48,11 @@ class AngleReferenceModel {
     T accel_limit_radps2{T(0.05)};       ///< a_max, > 0 [rad/s²]
   };
 
+  /// Default parameters, not placed. No work is done.
+  AngleReferenceModel() noexcept = default;
+  /// Parameters known to be valid (a controller's compile-time defaults); stored, not checked.
+  explicit AngleReferenceModel(const Params& valid) noexcept : params_(valid) {}
+
   /// Validate and apply parameters; on error nothing changes.
   /// @return kOk or kInvalidParameter (any value non-finite or not > 0)
   [[nodiscard]] Status setParams(const Params& p) noexcept {

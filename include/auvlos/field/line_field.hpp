@@ -29,7 +29,7 @@ namespace auvlos {
 /// Parameters of the straight-line field.
 template <class T>
 struct LineFieldParams {
-  T approach_angle_rad{kPi<T> / T(4)};  ///< chi_inf, course offset far from the line, in (0, pi/2] [rad]
+  T approach_angle_rad{kPi<T> / T(3)};  ///< chi_inf, course offset far from the line, in (0, pi/2] [rad]
   T gain_per_m{T(0.05)};                ///< k > 0, sharpness of the transition [1/m]
   VerticalLosParams<T> vertical{};      ///< depth keeping
 };

@@ -85,16 +85,16 @@ TEST_CASE("a malformed navigation log exits with code 2 naming file line and col
   CHECK_FALSE(std::ifstream(dir + "/replay.csv.tmp").good());
 }
 
-TEST_CASE("a missing navigation log or a scenario without waypoints exits with code 2", "[replay]") {
+TEST_CASE("a missing navigation log or a planner scenario exits with code 2", "[replay]") {
   const std::string dir = freshDir("missing");
   Run r = auvreplay(sourceDir() + "/scenarios/three_wp.yaml " + dir + "/none.csv --out " + dir + "/replay.csv");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "auvreplay: " + dir + "/none.csv: cannot open the navigation log\n");
   CHECK_FALSE(std::ifstream(dir + "/replay.csv").good());
   std::ofstream(dir + "/nav.csv") << "t_s,x_m,y_m,z_m\n0,0,0,5\n";
-  r = auvreplay(sourceDir() + "/scenarios/orbit_field.yaml " + dir + "/nav.csv --out " + dir + "/replay.csv");
+  r = auvreplay(sourceDir() + "/scenarios/obstacles_planner.yaml " + dir + "/nav.csv --out " + dir + "/replay.csv");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Matchers::Contains("replay needs a 'waypoints:' scenario"));
+  CHECK_THAT(r.err, Catch::Matchers::Contains("replay needs a 'waypoints:' or 'path_field:' scenario"));
   CHECK_FALSE(std::ifstream(dir + "/replay.csv").good());
   r = auvreplay(sourceDir() + "/scenarios/three_wp.yaml " + dir + "/nav.csv --set guidance.lookahed_m=3");
   CHECK(r.exit_code == 2);

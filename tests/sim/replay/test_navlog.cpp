@@ -32,11 +32,14 @@ std::string errorOf(const std::string& text) {
 }
 
 /// North 100 m, then east 100 m, at 5 m depth; plain LOS with a 10 m look-ahead.
+/// The hand-worked rows below hop tens of metres per second to probe the LOS geometry; the
+/// navigation check would take such hops for jumps (3 m/s default), so it is opened up here.
 Scenario lShape() {
   return loadScenarioFromString(R"(
 name: l_shape
 waypoints: [[0, 0, 5], [100, 0, 5], [100, 100, 5]]
 guidance: {law: los, lookahead_m: 10, lookahead_vertical_m: 10}
+navigation: {monitor: {max_speed_mps: 1000}}
 sim: {dt_s: 1, log_rate_hz: 1}
 )",
                                 "l_shape.yaml");
@@ -127,7 +130,7 @@ TEST_CASE("rows with time going back or nan carry the core's status and the held
       "0.5,20,-10,5\n"   // time goes back
       "2,nan,0,5\n"      // no position fix
       "nan,30,0,5\n"     // no time stamp
-      "3,20,-10,5\n");   // fine again: dt from the last accepted row (t = 1)
+      "3,20,-10,5\n");   // fine again: dt from the last usable time stamp (t = 2)
   const std::vector<ReplayRow> rows = replayLog(lShape(), log);
   REQUIRE(rows.size() == 6);
   CHECK(rows[2].tick.status == auvlos::Status::kInvalidParameter);
@@ -139,7 +142,7 @@ TEST_CASE("rows with time going back or nan carry the core's status and the held
     CHECK(std::isfinite(rows[i].tick.command.rudder_rad));
   }
   CHECK(rows[5].tick.status == auvlos::Status::kOk);
-  CHECK(rows[5].dt_s == 2.0);
+  CHECK(rows[5].dt_s == 1.0);  // from the held row at t = 2 (its time stamp was usable) ...
   CHECK_THAT(rows[5].tick.reference.heading_rad, WithinAbs(kPi / 4, 1e-12));
 }
 
@@ -168,7 +171,15 @@ TEST_CASE("the replay csv has the documented columns", "[replay]") {
   CHECK(replayCsvRow(rows[0], false) == "0,-0.785398163,0,1.3,0,10,10,0,50,0,0,ok\n");
 }
 
-TEST_CASE("a scenario without waypoints is refused", "[replay]") {
-  const Scenario s = loadScenarioFromString("path_field: {shape: line, course_deg: 0}\n", "field.yaml");
-  CHECK_THROWS_WITH(Replayer(s), Catch::Matchers::Contains("replay needs a 'waypoints:' scenario"));
+TEST_CASE("a planner scenario is refused and a path-field scenario replays its field", "[replay]") {
+  const Scenario p = loadScenarioFromString("planner: {goal_ned_m: [300, 0, 5]}\n", "plan.yaml");
+  CHECK_THROWS_WITH(Replayer(p), Catch::Matchers::Contains("this one has a planner"));
+  // A line north through the origin at 5 m depth: 10 m east of it (starboard), the field
+  // turns the course to port.
+  const Scenario f = loadScenarioFromString("path_field: {shape: line, course_deg: 0, depth_m: 5}\n", "field.yaml");
+  const std::vector<ReplayRow> rows = replayLog(f, parse("t_s,x_m,y_m,z_m\n0,0,10,5\n"));
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].tick.source == auvlos::PathSourceKind::kLineField);
+  CHECK_THAT(rows[0].tick.guidance.cross_track_m, WithinAbs(10.0, 1e-12));
+  CHECK(rows[0].tick.reference.heading_rad < 0.0);
 }

@@ -86,7 +86,7 @@ GuidanceGap gapOf(const std::vector<TickSample>& sim, const std::vector<ReplayRo
   GuidanceGap g;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const TickSample& a = sim[i];
-    const auvlos::PathFollowerOutput<double>& b = rows[i].tick;
+    const auvlos::MissionOutput<double>& b = rows[i].tick;
     const double d[] = {a.psi_d_rad - b.reference.heading_rad, a.theta_d_rad - b.command.pitch_cmd_rad,
                         a.track_error_m[1] - b.guidance.cross_track_m, a.track_error_m[2] - b.guidance.vertical_track_m};
     g.heading_rad = std::max(g.heading_rad, std::fabs(auvlos::ssa(d[0])));

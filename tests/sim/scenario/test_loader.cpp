@@ -9,7 +9,7 @@
 #include <string>
 #include <tuple>
 
-#include "auvlos/sim/scenario/core_params.hpp"
+#include "auvlos/sim/scenario/mission_setup.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "sim/sim_test_support.hpp"
 
@@ -93,6 +93,10 @@ TEST_CASE("a full scenario loads to the values written in it with degrees in rad
   CHECK(s.name == "full");
   CHECK(s.description == "every section once");
   CHECK_THAT(s.vehicle.params.rudder_limit_rad, WithinRel(20 * kDeg, 1e-12));
+  // One key, every core place that reads it: the plant's limit is its controllers' saturation.
+  CHECK(s.mission.control.heading_smc.rudder_limit_rad == s.vehicle.params.rudder_limit_rad);
+  CHECK(s.mission.control.heading_lqr.rudder_limit_rad == s.vehicle.params.rudder_limit_rad);
+  CHECK(s.mission.control.heading_lqr.sample_time_s == s.sim.dt_s);  // the LQR is designed for the step flown
   CHECK(s.initial.pos_ned_m == auvlos::Vec3<double>(1, -2, 3));
   CHECK_THAT(s.initial.heading_rad, WithinRel(3.14159265358979323846 / 2, 1e-12));
   CHECK_THAT(s.initial.pitch_rad, WithinRel(-10 * kDeg, 1e-12));
@@ -104,23 +108,24 @@ TEST_CASE("a full scenario loads to the values written in it with degrees in rad
   CHECK(s.waypoints[1].pos_ned_m == auvlos::Vec3<double>(100, 0, 5));
   CHECK_THAT(s.waypoints[1].speed_mps, WithinAbs(1.5, 1e-15));
   CHECK(s.waypoints[2].pos_ned_m == auvlos::Vec3<double>(100, 100, 15));
-  CHECK_THAT(s.speed_mps, WithinAbs(1.2, 1e-15));
-  CHECK(s.guidance.law == auvlos::sim::GuidanceLaw::kAlos);
-  CHECK_THAT(s.guidance.los.lookahead_h_m, WithinAbs(12.0, 0.0));
-  CHECK_THAT(s.guidance.los.lookahead_v_m, WithinAbs(18.0, 0.0));
-  CHECK(s.guidance.los.vertical_mode == auvlos::VerticalMode::kDecoupled);
-  CHECK_THAT(s.guidance.los.max_pitch_rad, WithinRel(30 * kDeg, 1e-12));
-  CHECK(s.guidance.los.switch_rule == auvlos::SwitchRule::kAcceptanceSphere);
-  CHECK_THAT(s.guidance.los.switch_radius_m, WithinAbs(4.0, 0.0));
-  CHECK_THAT(s.guidance.los.horizontal.adaptive_gain, WithinAbs(0.001, 1e-18));
-  CHECK_THAT(s.guidance.los.divergence.max_track_error_m, WithinAbs(80.0, 0.0));
-  CHECK(s.control.heading.law == auvlos::sim::HeadingLaw::kLqr);
-  CHECK_THAT(s.control.heading.nomoto_gain_1ps, WithinAbs(0.3, 1e-15));
-  CHECK_THAT(s.control.pitch.smc.lambda_radps, WithinAbs(0.7, 1e-15));
-  CHECK_THAT(s.control.pitch.smc.damping_gain, WithinAbs(0.4, 1e-15));
-  CHECK_THAT(s.control.pitch.smc.boundary_layer_radps, WithinAbs(0.15, 1e-15));
-  CHECK_THAT(s.control.speed.kp_rpm_per_mps, WithinAbs(250.0, 0.0));
-  CHECK_THAT(s.control.speed.ki_rpm_per_m, WithinAbs(25.0, 0.0));
+  CHECK_THAT(s.mission.guidance.default_speed_mps, WithinAbs(1.2, 1e-15));
+  CHECK(s.mission.guidance.horizontal.law == auvlos::LosLaw::kAdaptive);
+  CHECK(s.mission.guidance.vertical.law == auvlos::LosLaw::kAdaptive);  // guidance.law sets both axes
+  CHECK_THAT(s.mission.guidance.lookahead_h_m, WithinAbs(12.0, 0.0));
+  CHECK_THAT(s.mission.guidance.lookahead_v_m, WithinAbs(18.0, 0.0));
+  CHECK(s.mission.guidance.vertical_mode == auvlos::VerticalMode::kDecoupled);
+  CHECK_THAT(s.mission.guidance.max_pitch_rad, WithinRel(30 * kDeg, 1e-12));
+  CHECK(s.mission.guidance.switch_rule == auvlos::SwitchRule::kAcceptanceSphere);
+  CHECK_THAT(s.mission.guidance.switch_radius_m, WithinAbs(4.0, 0.0));
+  CHECK_THAT(s.mission.guidance.horizontal.adaptive_gain, WithinAbs(0.001, 1e-18));
+  CHECK_THAT(s.mission.guidance.divergence.max_track_error_m, WithinAbs(80.0, 0.0));
+  CHECK(s.mission.control.heading_law == auvlos::sim::HeadingLaw::kLqr);
+  CHECK_THAT(s.mission.control.heading_lqr.nomoto_gain_1ps, WithinAbs(0.3, 1e-15));
+  CHECK_THAT(s.mission.control.pitch.lambda_radps, WithinAbs(0.7, 1e-15));
+  CHECK_THAT(s.mission.control.pitch.damping_gain, WithinAbs(0.4, 1e-15));
+  CHECK_THAT(s.mission.control.pitch.boundary_layer_radps, WithinAbs(0.15, 1e-15));
+  CHECK_THAT(s.mission.control.speed.kp_rpm_per_mps, WithinAbs(250.0, 0.0));
+  CHECK_THAT(s.mission.control.speed.ki_rpm_per_m, WithinAbs(25.0, 0.0));
   CHECK_THAT(s.current.mean_speed_mps, WithinAbs(0.4, 1e-15));
   CHECK_THAT(s.current.mean_direction_rad, WithinRel(270 * kDeg, 1e-12));
   CHECK_THAT(s.current.time_constant_s, WithinAbs(200.0, 0.0));
@@ -140,12 +145,12 @@ TEST_CASE("a full scenario loads to the values written in it with degrees in rad
 TEST_CASE("keys left out take the documented defaults", "[scenario]") {
   const Scenario s = loadScenarioFromString("waypoints: [[0, 0, 0], [300, 0, 0]]\n", "scenarios/mini.yaml");
   CHECK(s.name == "mini");  // the file stem
-  CHECK_THAT(s.speed_mps, WithinAbs(1.3, 1e-15));  // the seed's mission speed
+  CHECK_THAT(s.mission.guidance.default_speed_mps, WithinAbs(1.3, 1e-15));  // the seed's mission speed
   CHECK(s.vehicle.model == "remus100");
-  CHECK(s.guidance.law == auvlos::sim::GuidanceLaw::kLos);
-  CHECK(s.guidance.los.vertical_mode == auvlos::VerticalMode::kCoupled);
-  CHECK(s.guidance.los.switch_rule == auvlos::SwitchRule::kAlongTrackFraction);
-  CHECK_THAT(s.guidance.los.max_pitch_rad, WithinRel(30 * kDeg, 1e-12));  // the core's default
+  CHECK(s.mission.guidance.horizontal.law == auvlos::LosLaw::kPlain);
+  CHECK(s.mission.guidance.vertical_mode == auvlos::VerticalMode::kCoupled);
+  CHECK(s.mission.guidance.switch_rule == auvlos::SwitchRule::kAlongTrackFraction);
+  CHECK_THAT(s.mission.guidance.max_pitch_rad, WithinRel(30 * kDeg, 1e-12));  // the core's default
   CHECK(s.sim.integrator == auvlos::sim::Integrator::kRk4);
   CHECK(s.outputs.dir.empty());
   CHECK(s.outputs.csv);
@@ -164,7 +169,7 @@ TEST_CASE("a planner section and a path field section select their path source",
       "path_field:\n  shape: orbit\n  radius_m: 40\n  chi_inf_deg: 45\n", "f.yaml");
   CHECK(f.path_source == auvlos::sim::PathSource::kPathField);
   CHECK(f.path_field.shape == auvlos::sim::FieldShape::kOrbit);
-  CHECK_THAT(f.path_field.chi_inf_rad, WithinRel(45 * kDeg, 1e-12));
+  CHECK_THAT(f.mission.line.approach_angle_rad, WithinRel(45 * kDeg, 1e-12));
 }
 
 TEST_CASE("every file of the malformed corpus gives its one message with file line and key", "[scenario]") {
@@ -217,14 +222,14 @@ TEST_CASE("an override replaces a file value before validation", "[scenario]") {
       text, "o.yaml",
       {"guidance.lookahead_m=15", "current.direction_deg=90", "sim.integrator=dopri5",
        "waypoints=[[0, 0, 0], [50, 0, 2], [50, 50, 2]]"});
-  CHECK_THAT(s.guidance.los.lookahead_h_m, WithinAbs(15.0, 0.0));
+  CHECK_THAT(s.mission.guidance.lookahead_h_m, WithinAbs(15.0, 0.0));
   CHECK_THAT(s.current.mean_direction_rad, WithinRel(90 * kDeg, 1e-12));  // a section the file lacks
   CHECK(s.sim.integrator == auvlos::sim::Integrator::kDopri5);
   REQUIRE(s.waypoints.size() == 3);
   CHECK(s.waypoints[2].pos_ned_m == auvlos::Vec3<double>(50, 50, 2));
   // Later overrides win.
   const Scenario t = loadScenarioFromString(text, "o.yaml", {"speed_mps=1.0", "speed_mps=1.5"});
-  CHECK_THAT(t.speed_mps, WithinAbs(1.5, 0.0));
+  CHECK_THAT(t.mission.guidance.default_speed_mps, WithinAbs(1.5, 0.0));
 }
 
 TEST_CASE("a bad override is validated like the file and names the option", "[scenario]") {
@@ -264,7 +269,7 @@ TEST_CASE("a missing file is one message naming it", "[scenario]") {
   }
 }
 
-TEST_CASE("the format document lists every key of the schema", "[scenario]") {
+TEST_CASE("the format document's key table is the schema's, defaults included", "[scenario]") {
   std::ifstream in(sourceDir() + "/docs/scenario-format.md");
   REQUIRE(in.good());
   std::stringstream doc;
@@ -275,9 +280,21 @@ TEST_CASE("the format document lists every key of the schema", "[scenario]") {
     CAPTURE(k.key);
     CHECK_THAT(doc.str(), Contains("| `" + k.key + "` |"));
   }
+  // Row for row (regenerate with `auvsim --print-keys`): a default changed in the core shows
+  // up here, since the schema reads its defaults from the core's parameter structs.
+  std::istringstream table(auvlos::sim::scenarioKeysMarkdown());
+  for (std::string row; std::getline(table, row);) {
+    CAPTURE(row);
+    CHECK_THAT(doc.str(), Contains(row + "\n"));
+  }
+  // The documented defaults are the core's own.
+  const auvlos::MissionParams<double> core;
+  CHECK_THAT(auvlos::sim::scenarioKeysMarkdown(),
+             Contains("| `control.speed.kp_rpm_per_mps` | number | rpm/(m/s) | " +
+                      std::to_string(static_cast<int>(core.control.speed.kp_rpm_per_mps)) + " |"));
 }
 
-TEST_CASE("the control guidance and planner keys reach the core parameter structs", "[scenario]") {
+TEST_CASE("the control guidance and planner keys set the core parameter structs", "[scenario]") {
   const Scenario s = loadScenarioFromString(R"(waypoints: [[0, 0, 5], [200, 0, 5]]
 vehicle: {rudder_limit_deg: 20}
 guidance: {law: alos, vertical_law: los}
@@ -293,7 +310,7 @@ control:
 sim: {dt_s: 0.05, log_rate_hz: 5}
 )",
                                             "core.yaml");
-  const auto a = auvlos::sim::autopilotParams(s);
+  const auto& a = s.mission.control;
   CHECK(a.vertical == auvlos::VerticalControl::kDepth);
   CHECK(a.heading_law == auvlos::HeadingLaw::kLqr);
   CHECK_THAT(a.depth.look_ahead_m, WithinAbs(12.0, 0.0));
@@ -310,12 +327,12 @@ sim: {dt_s: 0.05, log_rate_hz: 5}
   CHECK_THAT(a.heading_lqr.reference.rate_limit_radps, WithinRel(9 * kDeg, 1e-12));
   CHECK_THAT(a.heading_lqr.reference.accel_limit_radps2, WithinRel(4 * kDeg, 1e-12));
   CHECK_THAT(a.pitch.reference.rate_limit_radps, WithinRel(6 * kDeg, 1e-12));
-  const auto g = auvlos::sim::losParams(s);
+  const auto& g = s.mission.guidance;
   CHECK(g.horizontal.law == auvlos::LosLaw::kAdaptive);
   CHECK(g.vertical.law == auvlos::LosLaw::kPlain);
   // Without vertical_law both axes take guidance.law.
   const Scenario both = loadScenarioFromString("waypoints: [[0, 0, 5], [200, 0, 5]]\nguidance: {law: ilos}\n", "b.yaml");
-  CHECK(auvlos::sim::losParams(both).vertical.law == auvlos::LosLaw::kIntegral);
+  CHECK(both.mission.guidance.vertical.law == auvlos::LosLaw::kIntegral);
   const Scenario p = loadScenarioFromString(
       "planner:\n  goal_ned_m: [300, 0, 5]\n  stall_window_steps: 60\n  stall_fraction: 0.1\n"
       "  max_heading_change_deg: 20\n  min_segment_m: 8\n",
@@ -355,9 +372,9 @@ navigation:
   CHECK_THAT(n.faults[0].duration_s, WithinAbs(0.5, 0.0));
   CHECK(n.faults[1].type == auvlos::sim::NavFaultType::kJump);
   CHECK(n.faults[1].offset_m == auvlos::Vec3<double>(1, -2, 0));
-  CHECK_THAT(n.monitor.max_speed_mps, WithinAbs(2.5, 0.0));
-  CHECK(n.monitor.confirm_samples == 25);
-  CHECK_THAT(n.monitor.stale_time_s, WithinAbs(0.5, 0.0));
+  CHECK_THAT(s.mission.navigation.max_speed_mps, WithinAbs(2.5, 0.0));
+  CHECK(s.mission.navigation.confirm_samples == 25);
+  CHECK_THAT(s.mission.navigation.stale_time_s, WithinAbs(0.5, 0.0));
   CHECK_THAT(errorOf("waypoints: [[0, 0, 5], [200, 0, 5]]\nnavigation: {faults: [{type: jump, t_s: 1, duration_s: 1}]}\n"),
              Contains("key 'navigation.faults[0].offset_m': missing required value (a jump needs its offset)"));
   CHECK_THAT(errorOf("waypoints: [[0, 0, 5], [200, 0, 5]]\nnavigation: {faults: [{type: stuck, t_s: 1, duration_s: 1}]}\n"),

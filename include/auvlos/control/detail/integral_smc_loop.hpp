@@ -32,6 +32,11 @@ class IntegralSmcLoop {
  public:
   using ReferenceParams = typename AngleReferenceModel<T>::Params;
 
+  IntegralSmcLoop() noexcept = default;
+  /// Gains, limit and reference known to be valid (a controller's defaults): stored, not checked.
+  IntegralSmcLoop(const NomotoSmcGains<T>& gains, T command_limit_rad, const ReferenceParams& reference) noexcept
+      : gains_(gains), limit_rad_(command_limit_rad), reference_(reference) {}
+
   /// Validate gains, limit and reference together; apply all or nothing.
   [[nodiscard]] Status setParams(const NomotoSmcGains<T>& gains, T command_limit_rad,
                                  const ReferenceParams& reference) noexcept {

@@ -15,16 +15,22 @@ namespace auvlos::sim {
 
 /// The column names, in order.
 /// Columns are only ever appended at the end, so readers by position keep working.
-inline constexpr std::array<const char*, 31> kCsvColumns{
+inline constexpr std::array<const char*, 41> kCsvColumns{
     "t_s",         "x_m",         "y_m",          "z_m",          "phi_rad",         "theta_rad",
     "psi_rad",     "u_mps",       "v_mps",        "w_mps",        "p_radps",         "q_radps",
     "r_radps",     "delta_r_rad", "delta_s_rad",  "n_rpm",        "delta_r_cmd_rad", "delta_s_cmd_rad",
     "n_cmd_rpm",   "psi_d_rad",   "theta_d_rad",  "u_d_mps",      "segment",         "x_e_m",
     "y_e_m",       "z_e_m",       "V_e_m2",       "status",       "nav_health",      "nav_action",
-    "nav_fix_age_s"};
+    "nav_fix_age_s",
+    // The navigation sample the tick was given (noise and faults included), printed so that it
+    // reads back to the same double: auvreplay feeds these to the Mission bit for bit.
+    "nav_x_m",     "nav_y_m",     "nav_z_m",      "nav_phi_rad",  "nav_theta_rad",   "nav_psi_rad",
+    "nav_u_mps",   "nav_v_mps",   "nav_q_radps",  "nav_r_radps"};
 
 /// Append `value` with 9 significant digits ("%.9g"-like, shortest of fixed/scientific).
 void appendNumber(std::string& out, double value);
+/// Append `value` in the shortest form that reads back to the same double (nan, inf spelled so).
+void appendExactNumber(std::string& out, double value);
 
 class CsvLog {
  public:

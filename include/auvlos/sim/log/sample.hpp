@@ -2,6 +2,7 @@
 /// One logged tick of a closed-loop run: plant state, actuators, commands, guidance outputs.
 #pragma once
 
+#include "auvlos/nav/nav_state.hpp"
 #include "auvlos/types.hpp"
 
 namespace auvlos::sim {
@@ -23,6 +24,7 @@ struct TickSample {
   const char* nav_health{"ok"};                   ///< navigation-health check (NavHealth name)
   const char* nav_action{"use"};                  ///< use, dead_reckon or hold
   double nav_fix_age_s{0.0};                      ///< time since the last accepted position fix [s]
+  NavState<double> nav{};                         ///< the navigation sample the tick was given
 };
 
 }  // namespace auvlos::sim

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "auvlos/autopilot/autopilot.hpp"
-#include "auvlos/guidance/nav_monitor.hpp"
+#include "auvlos/nav/nav_state.hpp"
 #include "auvlos/types.hpp"
 
 namespace auvlos::sim {
@@ -39,7 +39,6 @@ struct NavigationConfig {
   double noise_pos_m{0.0};        ///< standard deviation of the position noise, per axis [m]
   double noise_heading_rad{0.0};  ///< standard deviation of the heading noise [rad]
   std::vector<NavFault> faults;   ///< scheduled faults
-  NavMonitorParams<double> monitor{};  ///< the core navigation-health check's limits
 };
 
 /// The navigation samples of one run: truth -> noise -> faults. Deterministic for a seed.

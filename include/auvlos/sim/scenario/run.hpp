@@ -2,11 +2,12 @@
 /// The closed loop of one scenario, without the command line: the library form of `auvsim`
 /// that tests, a Monte-Carlo app and benchmarks reuse.
 ///
-/// Each control tick dt: navigation state from the plant -> the core's tick: `PathFollower`
-/// (LOS guidance + `Autopilot`) on the waypoints (planned once at the start for a `planner`
-/// scenario), or the line/orbit vector field feeding the same `Autopilot` -> actuator commands
-/// held over the step -> plant step (RK4 or dopri5) with the current of that step. The core
-/// parameters come from `core_params.hpp`, the same mapping the loader validates with.
+/// Each control tick dt: plant state -> navigation sample (noise, faults) -> the core's tick,
+/// one `auvlos::Mission` (navigation check, LOS guidance on the waypoints -- planned once at
+/// the start for a `planner` scenario -- or the line/orbit vector field, then the Autopilot)
+/// -> actuator commands held over the step -> plant step (RK4 or dopri5) with the current of
+/// that step. The Mission is set up by `setUpMission` (mission_setup.hpp), as the loader's
+/// validation and the replay tool set theirs up.
 #pragma once
 
 #include <csignal>
@@ -15,7 +16,7 @@
 
 #include "auvlos/sim/log/sample.hpp"
 #include "auvlos/sim/log/summary.hpp"
-#include "auvlos/sim/scenario/core_params.hpp"
+#include "auvlos/sim/scenario/mission_setup.hpp"
 #include "auvlos/sim/scenario/scenario.hpp"
 
 namespace auvlos::sim {

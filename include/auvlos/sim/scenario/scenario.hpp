@@ -12,8 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "auvlos/autopilot/autopilot.hpp"
-#include "auvlos/guidance/los_guidance.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "auvlos/sim/nav/nav_faults.hpp"
 #include "auvlos/sim/plant/current.hpp"
 #include "auvlos/sim/plant/plant.hpp"
@@ -29,7 +28,7 @@ enum class PathSource : std::uint8_t {
   kPathField,  ///< `path_field:` a line/orbit vector field commands the course directly
 };
 
-enum class GuidanceLaw : std::uint8_t { kLos, kIlos, kAlos };
+using auvlos::LosLaw;           // los | ilos | alos (the core guidance law of an axis)
 using auvlos::HeadingLaw;       // smc | lqr (the core autopilot's enum)
 using auvlos::VerticalControl;  // pitch | depth
 enum class FieldShape : std::uint8_t { kLine, kOrbit };
@@ -78,91 +77,16 @@ struct PlannerConfig {
   double min_segment_m{5.0};                      ///< shortest planned segment (capped at the spacing) [m]
 };
 
+/// The geometry of a `path_field:` mission; the fields' parameters (approach angle, gain,
+/// depth LOS) are the core's, in `Scenario::mission.line` and `.orbit`.
 struct PathFieldConfig {
   FieldShape shape{FieldShape::kLine};            ///< line or orbit (required)
   Vec3<double> origin_ned_m{Vec3<double>::Zero()};///< line: a point on it; orbit: centre, NED [m]
   double course_rad{0.0};                         ///< line: its course chi_q [rad]
   double radius_m{50.0};                          ///< orbit radius rho [m]
   bool clockwise{true};                           ///< orbit direction seen from above
-  double chi_inf_rad{1.0471975511965976};         ///< line: approach angle far from it [rad]
-  double k{0.05};                                 ///< convergence gain [1/m] (line) or [-] (orbit)
   double depth_m{0.0};                            ///< depth held while following [m]
-  double length_m{400.0};                         ///< mission ends after this along-path distance [m]
-};
-
-/// Guidance: the core LOS parameters (defaults are the core's) plus the law of each axis.
-struct GuidanceConfig {
-  GuidanceLaw law{GuidanceLaw::kLos};  ///< law of the horizontal axis, and of the vertical one by default
-  bool has_vertical_law{false};        ///< `guidance.vertical_law` given
-  GuidanceLaw vertical_law{GuidanceLaw::kLos};  ///< law of the vertical axis when has_vertical_law
-  LosParams<double> los{};             ///< look-ahead, modes, gains, switching, monitor limits
-  double capture_m{2.0};               ///< |y_e| and |z_e| below this count as captured [m]
-};
-
-/// Sliding-mode gains of one axis (heading or pitch), as in the core controllers.
-struct SmcGains {
-  double lambda_radps{0.1};          ///< error-dynamics bandwidth lambda [1/s]
-  double damping_gain{0.5};          ///< linear gain K_d on s [-]
-  double switching_gain_radps{0.05}; ///< switching gain K_sigma [rad/s]
-  double boundary_layer_radps{0.1};  ///< boundary-layer thickness phi [rad/s]
-};
-
-/// Second-order reference model of a commanded angle (the core AngleReferenceModel).
-struct ReferenceConfig {
-  double natural_frequency_radps{0.4};  ///< omega [rad/s]
-  double damping_ratio{1.0};            ///< zeta [-]
-  double rate_limit_radps{0.0524};      ///< rate limit [rad/s] (3 deg/s)
-  double accel_limit_radps2{0.05};      ///< acceleration limit [rad/s^2]
-};
-
-/// The file's view of a core reference model's parameters (the defaults stay the core's).
-inline ReferenceConfig referenceConfigOf(const AngleReferenceModel<double>::Params& p) {
-  return {p.natural_frequency_radps, p.damping_ratio, p.rate_limit_radps, p.accel_limit_radps2};
-}
-
-/// LQR weights of the heading loop (core LqrHeading).
-struct LqrWeights {
-  double q_heading_per_rad2{1.0};        ///< weight on the heading error squared [1/rad^2]
-  double q_rate_per_radps2{1.0};         ///< weight on the yaw-rate error squared [1/(rad/s)^2]
-  double q_integral_per_rad2s2{0.01};    ///< weight on the integral squared; 0: no integral [1/(rad s)^2]
-  double r_rudder_per_rad2{1.0};         ///< weight on the rudder squared [1/rad^2]
-};
-
-struct HeadingControlConfig {
-  HeadingLaw law{HeadingLaw::kSmc};
-  double nomoto_gain_1ps{0.25};       ///< Nomoto gain K [1/s]
-  double nomoto_time_constant_s{1.0}; ///< Nomoto time constant T [s]
-  SmcGains smc{0.1, 0.5, 0.05, 0.1};
-  LqrWeights lqr{};
-  ReferenceConfig reference{referenceConfigOf(HeadingSmc<double>::Params{}.reference)};  ///< psi_d reference model
-};
-
-struct PitchControlConfig {
-  double pitch_gain_1ps{0.6};          ///< nose-down rate per stern-plane angle K_theta [1/s]
-  double pitch_time_constant_s{0.69};  ///< T_theta [s]
-  SmcGains smc{0.4, 0.5, 0.05, 0.1};
-  ReferenceConfig reference{referenceConfigOf(PitchSmc<double>::Params{}.reference)};  ///< theta_d reference model
-};
-
-struct DepthControlConfig {
-  double look_ahead_m{10.0};                    ///< depth error giving 45 deg before the limit [m]
-  double max_pitch_rad{0.3490658503988659};     ///< outer-loop pitch limit [rad]
-  double integral_gain_1ps{0.01};               ///< integral gain of the depth loop [1/s]
-};
-
-struct SpeedControlConfig {
-  double feedforward_slope_rpm_per_mps{594.52};  ///< steady-state map slope a [rpm/(m/s)]
-  double feedforward_offset_rpm{5.48};           ///< steady-state map offset b [rpm]
-  double kp_rpm_per_mps{200.0};                  ///< proportional gain [rpm/(m/s)]
-  double ki_rpm_per_m{20.0};                     ///< integral gain [rpm/m]
-};
-
-struct ControlConfig {
-  VerticalControl vertical{VerticalControl::kPitch};  ///< pitch from guidance, or depth hold
-  HeadingControlConfig heading{};
-  PitchControlConfig pitch{};
-  DepthControlConfig depth{};
-  SpeedControlConfig speed{};
+  double length_m{400.0};                         ///< mission ends after this distance flown [m]
 };
 
 struct SimConfig {
@@ -191,17 +115,20 @@ struct Scenario {
   std::vector<ScenarioWaypoint> waypoints;   ///< for kWaypoints
   PlannerConfig planner{};                   ///< for kPlanner
   PathFieldConfig path_field{};              ///< for kPathField
-  double speed_mps{1.3};                     ///< desired surge speed u_d [m/s]
-  GuidanceConfig guidance{};
-  ControlConfig control{};
+  /// The core tick's parameters (`auvlos::Mission`), bound key by key by the loader: the
+  /// navigation check (`navigation.monitor`), guidance (`guidance`, `speed_mps`), the path
+  /// fields (`path_field`) and the controllers (`control`, actuator limits from `vehicle`).
+  /// Their defaults are the core's own; nothing is copied in between.
+  MissionParams<double> mission{};
+  double capture_m{2.0};                     ///< `guidance.capture_m`: |y_e|, |z_e| below this count as captured [m]
   CurrentModelParams current{};             ///< mean current and its variation (seed: sim.seed)
-  NavigationConfig navigation{};             ///< navigation noise, faults and the health check
+  NavigationConfig navigation{};             ///< navigation noise and faults (the health check: mission.navigation)
   SimConfig sim{};
   OutputsConfig outputs{};
 };
 
 const char* toString(PathSource v) noexcept;
-const char* toString(GuidanceLaw v) noexcept;
+const char* toString(LosLaw v) noexcept;
 const char* toString(HeadingLaw v) noexcept;
 const char* toString(Integrator v) noexcept;
 const char* toString(FieldShape v) noexcept;

@@ -1,10 +1,11 @@
-// Tests for include/auvlos/autopilot/path_follower.hpp: the whole guidance-and-control tick.
+// Tests for include/auvlos/mission/mission.hpp: the whole guidance-and-control tick flown
+// on waypoints, and its response to bad input.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <limits>
 
-#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/mission/mission.hpp"
 #include "autopilot/kinematic_vehicle.hpp"
 
 using auvlos::Status;
@@ -24,11 +25,11 @@ auvlos::WaypointPath<T, 8> threeLegs() {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("the path follower flies a mismatched vehicle through every waypoint", "[autopilot][follower]",
+TEMPLATE_TEST_CASE("the mission flies a mismatched vehicle through every waypoint", "[mission]",
                    float, double) {
   using T = TestType;
-  auvlos::PathFollower<T, 8> follower;
-  auvlos::PathFollowerParams<T> p;
+  auvlos::Mission<T, 8> follower;
+  auvlos::MissionParams<T> p;
   p.guidance.lookahead_h_m = T(15);
   p.guidance.lookahead_v_m = T(15);
   REQUIRE(follower.setParams(p) == Status::kOk);
@@ -42,7 +43,7 @@ TEMPLATE_TEST_CASE("the path follower flies a mismatched vehicle through every w
   T worst_late_cross_track = T(0);
   bool finished = false;
   for (int i = 0; i < 20000 && !finished; ++i) {  // at most 1000 s
-    const auvlos::PathFollowerOutput<T> out = follower.update(v.nav, dt);
+    const auvlos::MissionOutput<T> out = follower.update(v.nav, dt);
     REQUIRE(isValid(out.status));
     REQUIRE(out.guidance.segment >= last_segment);
     REQUIRE(out.guidance.segment <= last_segment + 1);  // never skips a waypoint
@@ -63,11 +64,11 @@ TEMPLATE_TEST_CASE("the path follower flies a mismatched vehicle through every w
   CHECK((v.nav.pos_ned - auvlos::Vec3<T>(400, 120, 15)).norm() < T(3));
 }
 
-TEMPLATE_TEST_CASE("depth hold in the follower tracks the leg's depth profile", "[autopilot][follower][depth]",
+TEMPLATE_TEST_CASE("depth hold in the mission tracks the leg's depth profile", "[mission][depth]",
                    float, double) {
   using T = TestType;
-  auvlos::PathFollower<T, 8> follower;
-  auvlos::PathFollowerParams<T> p;
+  auvlos::Mission<T, 8> follower;
+  auvlos::MissionParams<T> p;
   p.control.vertical = auvlos::VerticalControl::kDepth;
   REQUIRE(follower.setParams(p) == Status::kOk);
   auvlos::WaypointPath<T, 8> path;
@@ -81,18 +82,24 @@ TEMPLATE_TEST_CASE("depth hold in the follower tracks the leg's depth profile", 
   REQUIRE(out.status == Status::kOk);
   CHECK(std::fabs(out.reference.depth_m - T(5)) < T(1e-4));
   CHECK(out.command.pitch_cmd_rad < T(0));  // too shallow: nose down
-  nav.pos_ned = auvlos::Vec3<T>(-40, 0, 3);  // before the leg: clamped to its start depth
+  // A position 66 m away 0.05 s later is a navigation jump: the check dead-reckons instead.
+  nav.pos_ned = auvlos::Vec3<T>(-40, 0, 3);
+  const auto jumped = follower.update(nav, T(0.05));
+  CHECK(jumped.navigation.health == auvlos::NavHealth::kJump);
+  CHECK(std::fabs(jumped.reference.depth_m - T(5)) < T(1e-2));
+  follower.reset();  // a fresh start accepts any first fix: before the leg, clamped to its start depth
   CHECK(follower.update(nav, T(0.05)).reference.depth_m == T(0));
 }
 
-TEMPLATE_TEST_CASE("the follower reports bad input and holds a finite command", "[autopilot][follower][bad-input]",
+TEMPLATE_TEST_CASE("the mission reports bad input and holds a finite command", "[mission][bad-input]",
                    float, double) {
   using T = TestType;
   const T nan = std::numeric_limits<T>::quiet_NaN();
-  auvlos::PathFollower<T, 8> follower;
+  auvlos::Mission<T, 8> follower;
   auvlos::NavState<T> nav;
   nav.surge_mps = T(1.3);
-  CHECK(follower.update(nav, T(0.05)).status == Status::kNotInitialized);  // no path yet
+  CHECK(follower.update(nav, T(0.05)).status == Status::kNotInitialized);  // no parameters yet
+  CHECK(follower.setPath(threeLegs<T>()) == Status::kNotInitialized);       // parameters come first
   REQUIRE(follower.setParams({}) == Status::kOk);
   CHECK(follower.update(nav, T(0.05)).status == Status::kNotInitialized);
   REQUIRE(follower.setPath(threeLegs<T>()) == Status::kOk);
@@ -111,7 +118,7 @@ TEMPLATE_TEST_CASE("the follower reports bad input and holds a finite command", 
   bad.heading_rad = std::numeric_limits<T>::infinity();
   CHECK(follower.update(bad, T(0.05)).status == Status::kNonFiniteInput);
 
-  auvlos::PathFollowerParams<T> invalid;
+  auvlos::MissionParams<T> invalid;
   invalid.guidance.lookahead_h_m = T(0);
   CHECK(follower.setParams(invalid) == Status::kInvalidParameter);
   invalid = {};

@@ -28,8 +28,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "auvlos/autopilot/autopilot.hpp"
 #include "auvlos/math/finite.hpp"
+#include "auvlos/nav/nav_state.hpp"
 #include "auvlos/status.hpp"
 #include "auvlos/types.hpp"
 

@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "auvlos/guidance/nav_monitor.hpp"
+#include "auvlos/nav/nav_monitor.hpp"
 
 using auvlos::NavAction;
 using auvlos::NavHealth;
