@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages auvlos needs, only those that are missing (idempotent).
 # Usage: cmake/deps.sh GROUP...   groups: build plots test firmware all
-#   build     compiler, CMake, Ninja, Eigen, Boost (odeint), yaml-cpp, Catch2, Google Benchmark
+#   build     compiler, CMake, Ninja, Eigen, Boost (odeint), yaml-cpp, CLI11, nlohmann/json, Catch2,
+#             Google Benchmark
 #   plots     Debian's python3 with matplotlib, for the PNG figures
 #   test      clang (fuzzers, clang-tidy), cppcheck, sanitizer runtimes
 #   firmware  arm-none-eabi cross toolchain, newlib, qemu-system-arm
 set -euo pipefail
 
 declare -A GROUP=(
-  [build]="cmake ninja-build make g++ libeigen3-dev libboost-dev libyaml-cpp-dev catch2 libbenchmark-dev"
+  [build]="cmake ninja-build make g++ libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev catch2 libbenchmark-dev"
   [plots]="python3 python3-matplotlib python3-numpy python3-yaml"
   [test]="clang clang-tidy cppcheck libclang-rt-14-dev"
   [firmware]="gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"

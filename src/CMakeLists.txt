@@ -2,11 +2,12 @@
 # throw at its edges; the core it links stays heap- and exception-free.
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # the JSON the tools write (Debian nlohmann-json3-dev)
 
 file(GLOB_RECURSE AUVLOS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER AUVLOS_SIM_SOURCES EXCLUDE REGEX "/capi/")  # the C API is auvlos::c (top level)
 add_library(auvlos_sim STATIC ${AUVLOS_SIM_SOURCES})
-target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp)
+target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_features(auvlos_sim PUBLIC cxx_std_17)
 auvlos_set_warnings(auvlos_sim)
 if(AUVLOS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -3,6 +3,8 @@
 /// the outputs of shards into the whole campaign.
 #include <unistd.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -10,10 +12,19 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "auvlos/sim/campaign/campaign.hpp"
+#include "auvlos/sim/log/exit_codes.hpp"
+#include "auvlos/sim/log/output_dir.hpp"
+#include "auvlos/sim/log/safe_name.hpp"
+#include "auvlos/sim/log/spawn.hpp"
+#include "auvlos/sim/log/tool_main.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 
 namespace {
@@ -23,43 +34,34 @@ namespace sim = auvlos::sim;
 volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM: no further runs start
 void onSignal(int) { g_stop = 1; }
 
-constexpr int kExitBadInput = 2;
+using Vec3 = auvlos::Vec3<double>;
+
+constexpr const char* kTool = "auvcampaign";
+constexpr const char* kPython = "/usr/bin/python3";
 constexpr double kDegToRad = 3.141592653589793238462643383279502884 / 180.0;
 
-const char* const kHelp = R"(usage: auvcampaign SCENARIO.yaml --runs N [options]
-       auvcampaign merge DIR... --out DIR [--no-plots]
-
-Fly SCENARIO N times; run i draws its start offset, start heading and current from
+const char* const kDescription = R"(Fly SCENARIO N times; run i draws its start offset, start heading and current from
 a generator seeded with SplitMix64(seed xor i * 0x9E3779B97F4A7C15), so the results
 do not depend on the thread count, the order of runs, or sharding.
 Writes <out>/kpi.csv (one row per run), <out>/summary.json (success rate, percentiles),
 <out>/campaign.json (what was run) and <out>/histograms.png.
+  auvcampaign SCENARIO.yaml --runs N [options]
+  auvcampaign merge DIR... --out DIR [--no-plots])";
 
-options:
-  --runs N                   number of runs (>= 1, required)
-  --seed S                   campaign seed (default 1)
-  --threads T                worker threads (default: all cores)
-  --shard K/N                run only slice K of N (0 <= K < N); merge the slices later
-  --out DIR                  output folder (default out/campaign_<scenario name>)
-  --set KEY=VALUE            scenario override, as in auvsim (repeatable)
-  --position-m R             start north/east offsets uniform in [-R, R] (default 10)
-  --depth-m R                start depth offset uniform in [-R, R] (default 0)
-  --heading-deg D            start heading offset uniform in [-D, D] (default 30)
-  --current-speed-mps A:B    current speed uniform in [A, B] (default: the scenario's)
-  --current-direction-deg D  current direction offset uniform in [-D, D] around the
-                             scenario's (default 180)
-  --no-plots                 do not draw the histograms
-  --quiet                    no progress bar and no summary lines
-  --help                     this text
-
+const char* const kFooter = R"(Numbers are plain decimals: no sign on counts, no spaces. The variation flags
+override scenario values and must keep them in the scenario's ranges.
 A progress bar is drawn on stderr when it is a terminal.
 exit codes: 0 every run completed; 1 some run failed or the campaign was interrupted;
-2 bad input (command line, scenario, shard folders).
+2 bad input (command line, scenario, shard folders); 3 the output could not be
+written (folder not creatable, in use by another run, disk full).
 )";
 
+constexpr unsigned long long kMaxThreads = 1024;
+constexpr double kMaxOffsetDeg = 360.0;  // heading and direction offsets [deg]
+
 [[noreturn]] void usageError(const std::string& what) {
-  std::cerr << "auvcampaign: " << what << " (see --help)\n";
-  std::exit(kExitBadInput);
+  sim::printError(kTool, what + " (see --help)");
+  std::exit(sim::kExitBadInput);
 }
 
 struct Options {
@@ -67,109 +69,153 @@ struct Options {
   std::vector<std::string> inputs;  // scenario file, or the shard folders of a merge
   std::vector<std::string> overrides;
   sim::CampaignConfig config{};
-  bool has_runs{false};
   unsigned threads{0};
   sim::Shard shard{};
   std::string out_dir;
   bool plots{true};
   bool quiet{false};
+  bool has_current_speed{false};
 };
 
+/// A plain decimal: optional sign, digits, optional fraction and exponent; finite.
 double number(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+  double v = 0.0;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const auto res = std::from_chars(first, last, v, std::chars_format::general);
+  if (text.empty() || res.ec != std::errc() || res.ptr != last || !std::isfinite(v)) {
     usageError(option + ": not a number: '" + text + "'");
   }
   return v;
 }
 
-unsigned long long whole(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || text[0] == '-') {
+/// Digits only (no sign, no spaces), in [lo, hi].
+unsigned long long whole(const std::string& option, const std::string& text, unsigned long long lo,
+                         unsigned long long hi) {
+  if (text.empty() || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     usageError(option + ": not a whole number: '" + text + "'");
+  }
+  unsigned long long v = 0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v, 10);
+  if (res.ec != std::errc() || v < lo || v > hi) {
+    usageError(option + ": must be >= " + std::to_string(lo) + " and <= " + std::to_string(hi) + " (got " + text + ")");
   }
   return v;
 }
 
-double range(const std::string& option, const std::string& text) {
+double range(const std::string& option, const std::string& text, double max) {
   const double v = number(option, text);
-  if (v < 0.0) {
-    usageError(option + ": must be >= 0 (got " + text + ")");
+  if (v < 0.0 || v > max) {
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%g", max);
+    usageError(option + ": must be >= 0 and <= " + bound + " (got " + text + ")");
   }
   return v;
 }
 
 Options parseArgs(int argc, char** argv) {
   Options o;
-  int i = 1;
+  int first = 1;
   if (argc > 1 && std::string(argv[1]) == "merge") {
     o.merge = true;
-    i = 2;
+    first = 2;
   }
-  for (; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usageError(a + " needs a value");
-      }
-      return argv[++i];
-    };
-    auto& v = o.config.variation;
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      std::exit(0);
-    } else if (a == "--runs") {
-      o.config.runs = static_cast<std::size_t>(whole(a, value()));
-      o.has_runs = true;
-      if (o.config.runs == 0) {
-        usageError("--runs: must be >= 1 (got 0)");
-      }
-    } else if (a == "--seed") {
-      o.config.seed = whole(a, value());
-    } else if (a == "--threads") {
-      o.threads = static_cast<unsigned>(whole(a, value()));
-      if (o.threads == 0) {
-        usageError("--threads: must be >= 1 (got 0)");
-      }
-    } else if (a == "--shard") {
-      try {
-        o.shard = sim::parseShard(value());
-      } catch (const sim::CampaignError& e) {
-        usageError(e.what());
-      }
-    } else if (a == "--out") {
-      o.out_dir = value();
-    } else if (a == "--set") {
-      o.overrides.push_back(value());
-    } else if (a == "--position-m") {
-      v.position_m = range(a, value());
-    } else if (a == "--depth-m") {
-      v.depth_m = range(a, value());
-    } else if (a == "--heading-deg") {
-      v.heading_rad = range(a, value()) * kDegToRad;
-    } else if (a == "--current-speed-mps") {
-      const std::string s = value();
-      const auto colon = s.find(':');
-      if (colon == std::string::npos) {
-        usageError(a + ": expected MIN:MAX, got '" + s + "'");
-      }
-      v.current_speed_min_mps = range(a, s.substr(0, colon));
-      v.current_speed_max_mps = range(a, s.substr(colon + 1));
-      if (v.current_speed_min_mps > v.current_speed_max_mps) {
-        usageError(a + ": MIN must not exceed MAX (got '" + s + "')");
-      }
-    } else if (a == "--current-direction-deg") {
-      v.current_direction_rad = range(a, value()) * kDegToRad;
-    } else if (a == "--no-plots") {
-      o.plots = false;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      usageError("unknown option '" + a + "'");
-    } else {
-      o.inputs.push_back(a);
+  CLI::App app{kDescription, kTool};
+  std::string runs;
+  std::string seed;
+  std::string threads;
+  std::string shard;
+  std::string position;
+  std::string depth;
+  std::string heading;
+  std::string current_speed;
+  std::string current_direction;
+  app.add_option("inputs", o.inputs, "SCENARIO.yaml, or the shard folders of a merge")->type_name("FILE|DIR");
+  app.add_option("--runs", runs, "number of runs, in [1, 1000000] (required)")->type_name("N");
+  app.add_option("--seed", seed, "campaign seed, in [0, 2^64 - 1] (default 1)")->type_name("S");
+  app.add_option("--threads", threads, "worker threads, in [1, 1024] (default: all cores)")->type_name("T");
+  app.add_option("--shard", shard, "run only slice K of N (0 <= K < N); merge the slices later")->type_name("K/N");
+  app.add_option("--out", o.out_dir, "output folder (default out/campaign_<scenario name>)")->type_name("DIR");
+  app.add_option("--set", o.overrides, "scenario override, as in auvsim (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  app.add_option("--position-m", position, "start north/east offsets uniform in [-R, R] (default 10)")->type_name("R");
+  app.add_option("--depth-m", depth, "start depth offset uniform in [-R, R] (default 0)")->type_name("R");
+  app.add_option("--heading-deg", heading, "start heading offset uniform in [-D, D], D <= 360 (default 30)")
+      ->type_name("D");
+  app.add_option("--current-speed-mps", current_speed, "current speed uniform in [A, B] (default: the scenario's)")
+      ->type_name("A:B");
+  app.add_option("--current-direction-deg", current_direction,
+                 "current direction offset uniform in [-D, D] around the scenario's, D <= 360 (default 180)")
+      ->type_name("D");
+  bool no_plots = false;
+  app.add_flag("--no-plots", no_plots, "do not draw the histograms");
+  app.add_flag("--quiet", o.quiet, "no progress bar and no summary lines");
+  app.footer(kFooter);
+  std::vector<std::string> args;
+  for (int i = argc - 1; i >= first; --i) {
+    args.emplace_back(argv[i]);  // CLI11 takes them in reverse order
+  }
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help
+      std::exit(app.exit(e));
+    }
+    usageError(e.what());
+  }
+  o.plots = !no_plots;
+  auto& v = o.config.variation;
+  if (!runs.empty()) {
+    o.config.runs = static_cast<std::size_t>(whole("--runs", runs, 1, sim::kMaxCampaignRuns));
+  }
+  if (!seed.empty()) {
+    o.config.seed = whole("--seed", seed, 0, std::numeric_limits<std::uint64_t>::max());
+  }
+  if (!threads.empty()) {
+    o.threads = static_cast<unsigned>(whole("--threads", threads, 1, kMaxThreads));
+  }
+  if (!shard.empty()) {
+    try {
+      o.shard = sim::parseShard(shard);
+    } catch (const sim::CampaignError& e) {
+      usageError(e.what());
+    }
+  }
+  // Offsets are bounded here by the coordinate bound of the loader; the scenario's own
+  // ranges are applied to the overridden values once the scenario is known (checkOverrides).
+  if (!position.empty()) {
+    v.position_m = range("--position-m", position, 1e6);
+  }
+  if (!depth.empty()) {
+    v.depth_m = range("--depth-m", depth, 1e6);
+  }
+  if (!heading.empty()) {
+    v.heading_rad = range("--heading-deg", heading, kMaxOffsetDeg) * kDegToRad;
+  }
+  if (!current_speed.empty()) {
+    const auto colon = current_speed.find(':');
+    if (colon == std::string::npos) {
+      usageError("--current-speed-mps: expected MIN:MAX, got '" + current_speed + "'");
+    }
+    v.current_speed_min_mps = range("--current-speed-mps", current_speed.substr(0, colon), 1e9);
+    v.current_speed_max_mps = range("--current-speed-mps", current_speed.substr(colon + 1), 1e9);
+    if (v.current_speed_min_mps > v.current_speed_max_mps) {
+      usageError("--current-speed-mps: MIN must not exceed MAX (got '" + current_speed + "')");
+    }
+    o.has_current_speed = true;
+  }
+  if (!current_direction.empty()) {
+    v.current_direction_rad = range("--current-direction-deg", current_direction, kMaxOffsetDeg) * kDegToRad;
+  }
+  for (const std::string& text : o.overrides) {
+    if (const std::string problem = sim::utf8Problem(text); !problem.empty()) {
+      usageError("--set '" + text + "' " + problem);
+    }
+  }
+  if (!o.out_dir.empty()) {
+    if (const std::string problem = sim::pathProblem(o.out_dir); !problem.empty()) {
+      usageError("--out '" + o.out_dir + "' " + problem);
     }
   }
   if (o.merge) {
@@ -181,10 +227,10 @@ Options parseArgs(int argc, char** argv) {
     }
   } else {
     if (o.inputs.size() != 1) {
-      usageError(o.inputs.empty() ? "missing SCENARIO.yaml" : "only one scenario file, got '" + o.inputs[0] +
-                                                                 "' and '" + o.inputs[1] + "'");
+      usageError(o.inputs.empty() ? "missing SCENARIO.yaml"
+                                  : "only one scenario file, got '" + o.inputs[0] + "' and '" + o.inputs[1] + "'");
     }
-    if (!o.has_runs) {
+    if (runs.empty()) {
       usageError("missing --runs N");
     }
   }
@@ -217,17 +263,18 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_{std::chrono::steady_clock::now()};
 };
 
+/// The histogram script, started with an argument vector: nothing in the folder name is parsed.
 void plot(const std::string& out_dir, bool quiet) {
   const std::string script = AUVCAMPAIGN_PLOT_SCRIPT;
-  if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) {
+  if (!std::filesystem::exists(script) || !std::filesystem::exists(kPython)) {
     if (!quiet) {
       std::cout << "plots      skipped (no /usr/bin/python3 or plot script)\n";
     }
     return;
   }
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out_dir + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "auvcampaign: the plot script failed (the tables are complete)\n";
+  const std::string folder = out_dir[0] == '-' ? "./" + out_dir : out_dir;  // never read as an option
+  if (sim::runProgram({kPython, script, folder}) != 0) {
+    sim::printError(kTool, "the plot script failed (the tables are complete)");
   }
 }
 
@@ -254,23 +301,67 @@ int runMerge(const Options& o) {
   try {
     merged = sim::mergeShards(o.inputs);
   } catch (const sim::CampaignError& e) {
-    std::cerr << "auvcampaign: " << e.what() << "\n";
-    return kExitBadInput;
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
   }
-  sim::writeCampaign(o.out_dir, merged.first, merged.second, true);
-  if (o.plots) {
-    plot(o.out_dir, o.quiet);
+  try {
+    const sim::OutputLock lock(o.out_dir);
+    sim::writeCampaign(o.out_dir, merged.first, merged.second, true);
+    if (o.plots) {
+      plot(o.out_dir, o.quiet);
+    }
+  } catch (const sim::OutputError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
   }
   return report(merged.second, merged.first, o.out_dir, 0.0, o.quiet);
+}
+
+/// "x" of a number for a --set override (round-trip digits).
+std::string overrideNumber(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+/// The scenario values the variation flags can reach, put through the loader: a flag that
+/// takes a value out of the scenario's range is refused with the loader's message.
+void checkOverrides(const Options& o, const sim::Scenario& base) {
+  const sim::CampaignVariation& v = o.config.variation;
+  const Vec3 p = base.initial.pos_ned_m;
+  const double heading_deg = base.initial.heading_rad / kDegToRad;
+  const double direction_deg = base.current.mean_direction_rad / kDegToRad;
+  for (const double sign : {1.0, -1.0}) {
+    std::vector<std::string> extreme = o.overrides;
+    const double z = sign > 0 ? p.z() + v.depth_m : std::max(0.0, p.z() - v.depth_m);
+    extreme.push_back("initial.position_ned_m=[" + overrideNumber(p.x() + sign * v.position_m) + ", " +
+                      overrideNumber(p.y() + sign * v.position_m) + ", " + overrideNumber(z) + "]");
+    extreme.push_back("initial.heading_deg=" + overrideNumber(heading_deg + sign * v.heading_rad / kDegToRad));
+    extreme.push_back("current.direction_deg=" +
+                      overrideNumber(direction_deg + sign * v.current_direction_rad / kDegToRad));
+    if (o.has_current_speed) {
+      extreme.push_back("current.speed_mps=" +
+                        overrideNumber(sign > 0 ? v.current_speed_max_mps : v.current_speed_min_mps));
+    }
+    try {
+      (void)sim::loadScenario(o.inputs[0], extreme);
+    } catch (const sim::ScenarioError& e) {
+      throw sim::CampaignError(std::string("a variation flag takes the scenario out of its ranges: ") + e.what());
+    }
+  }
 }
 
 int runCampaign(const Options& o) {
   sim::Scenario scenario;
   try {
     scenario = sim::loadScenario(o.inputs[0], o.overrides);
+    checkOverrides(o, scenario);
   } catch (const sim::ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
+    sim::printError("", e.what());
+    return sim::kExitBadInput;
+  } catch (const sim::CampaignError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
   }
   sim::CampaignManifest manifest;
   manifest.scenario = scenario.name;
@@ -278,6 +369,13 @@ int runCampaign(const Options& o) {
   manifest.overrides = o.overrides;
   manifest.shard = o.shard;
   const std::string out_dir = o.out_dir.empty() ? "out/campaign_" + scenario.name : o.out_dir;
+  std::unique_ptr<sim::OutputLock> lock;
+  try {
+    lock = std::make_unique<sim::OutputLock>(out_dir);
+  } catch (const sim::OutputError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
+  }
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -292,20 +390,25 @@ int runCampaign(const Options& o) {
   try {
     rows = sim::runCampaign(scenario, o.config, run);
   } catch (const sim::CampaignError& e) {
-    std::cerr << "auvcampaign: " << e.what() << "\n";
-    return kExitBadInput;
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "auvcampaign: a run was refused: " << e.what() << "\n";
-    return kExitBadInput;
+    sim::printError(kTool, std::string("a run was refused: ") + e.what());
+    return sim::kExitBadInput;
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const sim::RunRange range = sim::shardRange(o.config.runs, o.shard);
   const bool whole = o.shard.count == 1;
   if (rows.size() != range.end - range.begin) {
-    std::cerr << "auvcampaign: interrupted after " << rows.size() << " runs; no output written\n";
-    return 1;
+    sim::printError(kTool, "interrupted after " + std::to_string(rows.size()) + " runs; no output written");
+    return sim::kExitMissionFailed;
   }
-  sim::writeCampaign(out_dir, manifest, rows, whole);
+  try {
+    sim::writeCampaign(out_dir, manifest, rows, whole);
+  } catch (const sim::OutputError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
+  }
   if (whole && o.plots) {
     plot(out_dir, o.quiet);
   }
@@ -315,11 +418,8 @@ int runCampaign(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parseArgs(argc, argv);
-  try {
+  return sim::guardedMain(kTool, [&] {
+    const Options o = parseArgs(argc, argv);
     return o.merge ? runMerge(o) : runCampaign(o);
-  } catch (const std::exception& e) {
-    std::cerr << "auvcampaign: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  });
 }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -61,8 +62,9 @@ double keep(double v) { return std::isnan(v) ? kNaN : std::strtod(number(v).c_st
 
 
 void requireValid(const CampaignConfig& c) {
-  if (c.runs == 0) {
-    throw CampaignError("runs: must be >= 1 (got 0)");
+  if (c.runs == 0 || c.runs > kMaxCampaignRuns) {
+    throw CampaignError("runs: must be in [1, " + std::to_string(kMaxCampaignRuns) + "] (got " + std::to_string(c.runs) +
+                        ")");
   }
   const CampaignVariation& v = c.variation;
   const double ranges[] = {v.position_m, v.depth_m, v.heading_rad, v.current_speed_min_mps, v.current_speed_max_mps,
@@ -147,6 +149,9 @@ Shard parseShard(const std::string& spec) {
   if (s.count == 0 || s.index >= s.count) {
     throw CampaignError("--shard '" + spec + "': need 0 <= K < N");
   }
+  if (s.count > kMaxCampaignRuns) {
+    throw CampaignError("--shard '" + spec + "': at most " + std::to_string(kMaxCampaignRuns) + " shards");
+  }
   return s;
 }
 
@@ -204,11 +209,13 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
   }
   const RunRange range = shardRange(config.runs, options.shard);
   const std::size_t n = range.end - range.begin;
-  std::vector<KpiRow> rows(n);
-  std::vector<char> done(n, 0);
+  // Rows are kept as they finish, never reserved for the whole campaign: `rows` holds the
+  // finished prefix in run order, `pending` the runs finished ahead of an unfinished one.
+  std::vector<KpiRow> rows;
+  std::map<std::size_t, KpiRow> pending;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> abort{false};
-  std::mutex mutex;  // guards finished, error and the progress callback
+  std::mutex mutex;  // guards rows, pending, finished, error and the progress callback
   std::size_t finished = 0;
   std::exception_ptr error;
 
@@ -221,11 +228,11 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
       if (i >= n) {
         return;
       }
+      KpiRow row;
       try {
         const RunDraw draw = drawRun(config, base, range.begin + i);
         Observer quiet;
-        rows[i] = kept(kpiOf(draw, runScenario(applyDraw(base, draw), quiet)));
-        done[i] = 1;
+        row = kept(kpiOf(draw, runScenario(applyDraw(base, draw), quiet)));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) {
@@ -235,6 +242,11 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
         return;
       }
       const std::lock_guard<std::mutex> lock(mutex);
+      pending.emplace(i, std::move(row));
+      for (auto it = pending.find(rows.size()); it != pending.end(); it = pending.find(rows.size())) {
+        rows.push_back(std::move(it->second));
+        pending.erase(it);
+      }
       ++finished;
       if (options.progress) {
         options.progress(finished, n);
@@ -254,9 +266,7 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
   if (error) {
     std::rethrow_exception(error);
   }
-  const auto first_missing = std::find(done.begin(), done.end(), 0);
-  rows.resize(static_cast<std::size_t>(first_missing - done.begin()));
-  return rows;
+  return rows;  // the runs finished before the first unfinished one
 }
 
 // --- KPI CSV -----------------------------------------------------------------------------------

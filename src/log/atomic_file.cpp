@@ -1,16 +1,45 @@
 /// @file
-/// AtomicFile: temporary + rename (POSIX rename replaces the target atomically).
+/// AtomicFile: a unique temporary (mkstemp) beside the target + rename (POSIX rename replaces
+/// the target atomically).
 #include "auvlos/sim/log/atomic_file.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
-#include <stdexcept>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "auvlos/sim/log/output_dir.hpp"
+#include "auvlos/sim/log/safe_name.hpp"
 
 namespace auvlos::sim {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  out_.open(tempPath(), std::ios::binary | std::ios::trunc);
-  if (!out_) {
-    throw std::runtime_error("cannot create " + tempPath());
+  if (const std::string problem = pathProblem(path_); !problem.empty()) {
+    throw OutputError("output file '" + printable(path_) + "' " + problem);
+  }
+  std::vector<char> name(path_.begin(), path_.end());
+  for (const char c : std::string(".tmp.XXXXXX")) {
+    name.push_back(c);
+  }
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) {
+    throw OutputError("cannot create a temporary file beside " + printable(path_) + ": " + std::strerror(errno));
+  }
+  temp_path_ = name.data();
+  // mkstemp makes the file 0600; the finished file gets the permissions of a plain create.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  const int chmod_result = ::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  out_.open(temp_path_, std::ios::binary | std::ios::trunc);
+  if (chmod_result != 0 || !out_) {
+    discard();
+    throw OutputError("cannot create " + printable(temp_path_));
   }
 }
 
@@ -18,18 +47,19 @@ AtomicFile::~AtomicFile() { discard(); }
 
 void AtomicFile::commit() {
   if (done_) {
-    throw std::runtime_error("commit of a closed file " + path_);
+    throw OutputError("commit of a closed file " + printable(path_));
   }
   out_.flush();
   const bool written = static_cast<bool>(out_);
   out_.close();
   if (!written || out_.fail()) {
     discard();
-    throw std::runtime_error("writing " + tempPath() + " failed");
+    throw OutputError("writing " + printable(path_) + " failed (disk full?); the earlier file is kept");
   }
-  if (std::rename(tempPath().c_str(), path_.c_str()) != 0) {
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const int rename_errno = errno;
     discard();
-    throw std::runtime_error("cannot rename " + tempPath() + " to " + path_);
+    throw OutputError("cannot replace " + printable(path_) + ": " + std::strerror(rename_errno));
   }
   done_ = true;
 }
@@ -42,7 +72,9 @@ void AtomicFile::discard() noexcept {
   if (out_.is_open()) {
     out_.close();
   }
-  std::remove(tempPath().c_str());
+  if (!temp_path_.empty()) {
+    std::remove(temp_path_.c_str());
+  }
 }
 
 }  // namespace auvlos::sim

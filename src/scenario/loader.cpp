@@ -14,6 +14,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "auvlos/sim/log/input_file.hpp"
+#include "auvlos/sim/log/safe_name.hpp"
 #include "auvlos/sim/scenario/core_params.hpp"
 #include "choices.hpp"
 
@@ -30,6 +32,13 @@ namespace {
 
 using YAML::Node;
 
+// Input limits (docs/input-limits.md).
+constexpr std::size_t kMaxScenarioBytes = 256 * 1024;  ///< largest scenario file read [bytes]
+constexpr double kScenarioMaxCoordinate_m = 1e6;        ///< bound on |x|, |y|, |z| of every point [m]
+constexpr std::size_t kScenarioMaxFaults = 256;         ///< most scheduled navigation faults
+constexpr double kScenarioMaxSteps = 1e9;               ///< most simulation steps, sim.t_max_s / sim.dt_s
+constexpr double kScenarioMaxMagnitude = 1e9;           ///< bound on |v| of every number: squares stay finite
+
 std::string formatNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -40,18 +49,25 @@ std::string formatVec(const Vec3<double>& v) {
   return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
 }
 
-/// What the user wrote, for "(got ...)" in messages.
+/// Longest value quoted back in a message [bytes].
+constexpr std::size_t kMaxShownBytes = 80;
+
+/// What the user wrote, for "(got ...)" in messages: on one line (a block-style value is
+/// shown in flow style, line breaks of a scalar as \n) and cut after kMaxShownBytes.
 std::string shown(const Node& n) {
   if (!n || n.IsNull()) {
     return "nothing";
   }
   if (n.IsScalar()) {
-    return n.Scalar();
+    return printable(n.Scalar(), kMaxShownBytes);
   }
   YAML::Emitter out;
   out << YAML::Flow << n;
-  return out.c_str();
+  return printable(out.c_str(), kMaxShownBytes);
 }
+
+/// A scalar quoted back in a message, on one line.
+std::string scalarText(const Node& n) { return printable(n.Scalar(), kMaxShownBytes); }
 
 int nodeLine(const Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
@@ -157,13 +173,17 @@ double parseNumber(const Node& n, const std::string& key, const Context& ctx, co
   }
   double v = 0.0;
   if (!YAML::convert<double>::decode(n, v)) {
-    ctx.fail(key, n, "must be a number (got '" + n.Scalar() + "')");
+    ctx.fail(key, n, "must be a number (got '" + scalarText(n) + "')");
   }
   if (!std::isfinite(v)) {
-    ctx.fail(key, n, "must be finite (got " + n.Scalar() + ")");
+    ctx.fail(key, n, "must be finite (got " + scalarText(n) + ")");
+  }
+  if (std::fabs(v) > kScenarioMaxMagnitude) {
+    ctx.fail(key, n, "must be at most " + formatNumber(kScenarioMaxMagnitude) + " in magnitude (got " + scalarText(n) +
+                         ")");
   }
   if (!range.contains(v)) {
-    ctx.fail(key, n, "must be " + range.text() + " (got " + n.Scalar() + ")");
+    ctx.fail(key, n, "must be " + range.text() + " (got " + scalarText(n) + ")");
   }
   return v;
 }
@@ -172,10 +192,10 @@ long long parseInteger(const Node& n, const std::string& key, const Context& ctx
                        const Range& range) {
   const double v = parseNumber(n, key, ctx, any());
   if (v != std::floor(v) || std::fabs(v) > 9.0e15) {
-    ctx.fail(key, n, "must be an integer (got " + n.Scalar() + ")");
+    ctx.fail(key, n, "must be an integer (got " + scalarText(n) + ")");
   }
   if (!range.contains(v)) {
-    ctx.fail(key, n, "must be " + range.text() + " (got " + n.Scalar() + ")");
+    ctx.fail(key, n, "must be " + range.text() + " (got " + scalarText(n) + ")");
   }
   return static_cast<long long>(v);
 }
@@ -192,7 +212,14 @@ std::string parseString(const Node& n, const std::string& key, const Context& ct
   if (!n.IsScalar()) {
     ctx.fail(key, n, "must be a string (got " + shown(n) + ")");
   }
-  return n.Scalar();
+  const std::string& v = n.Scalar();
+  if (v.find('\0') != std::string::npos) {
+    ctx.fail(key, n, "must not contain a NUL character (at byte " + std::to_string(v.find('\0')) + ")");
+  }
+  if (const std::string problem = utf8Problem(v); !problem.empty()) {
+    ctx.fail(key, n, "the text " + problem);
+  }
+  return v;
 }
 
 Vec3<double> parseVec3(const Node& n, const std::string& key, Context& ctx) {
@@ -203,7 +230,8 @@ Vec3<double> parseVec3(const Node& n, const std::string& key, Context& ctx) {
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string ikey = key + "[" + std::to_string(i) + "]";
     ctx.note(ikey, n[i]);
-    v[static_cast<Eigen::Index>(i)] = parseNumber(n[i], ikey, ctx, any());
+    v[static_cast<Eigen::Index>(i)] =
+        parseNumber(n[i], ikey, ctx, closed(-kScenarioMaxCoordinate_m, kScenarioMaxCoordinate_m));
   }
   return v;
 }
@@ -251,13 +279,30 @@ void checkItemKeys(const Node& n, const std::string& key, Context& ctx,
   }
 }
 
+/// Most items a list key accepts: what the simulator can hold.
+std::size_t listCapacity(const std::string& key) {
+  if (key == "waypoints") {
+    return kSimMaxWaypoints;
+  }
+  if (key == "planner.obstacles") {
+    return kSimMaxObstacles;
+  }
+  return kScenarioMaxFaults;
+}
+
 /// A YAML list, each item parsed by `item(node, "key[i]", ctx)`.
 template <class T, class ItemParser>
 std::vector<T> parseList(const Node& n, const std::string& key, Context& ctx, const char* what, ItemParser item) {
   if (!n.IsSequence()) {
     ctx.fail(key, n, std::string("must be a list of ") + what + " (got " + shown(n) + ")");
   }
+  // Refused before any item is parsed: a huge list fails at once, not after being read whole.
+  const std::size_t capacity = listCapacity(key);
+  if (n.size() > capacity) {
+    ctx.failAt(key, "at most " + std::to_string(capacity) + " " + what + " (got " + std::to_string(n.size()) + ")");
+  }
   std::vector<T> out;
+  out.reserve(n.size());
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string ikey = key + "[" + std::to_string(i) + "]";
     ctx.note(ikey, n[i]);
@@ -663,7 +708,7 @@ const std::vector<Entry>& schema() {
                        static_cast<std::uint16_t>(parseInteger(n, k, c, closed(1, 65535)));
                  }});
     // sim
-    t.push_back(number("sim.dt_s", "s", openClosed(0, 1), AUVLOS_REF(sim.dt_s), "control and plant step"));
+    t.push_back(number("sim.dt_s", "s", closed(1e-4, 1), AUVLOS_REF(sim.dt_s), "control and plant step"));
     t.push_back(number("sim.t_max_s", "s", openClosed(0, kHuge), AUVLOS_REF(sim.t_max_s), "time limit"));
     t.push_back(number("sim.log_rate_hz", "Hz", positive(), AUVLOS_REF(sim.log_rate_hz),
                        "CSV rows per simulated second (<= 1/dt_s)"));
@@ -891,8 +936,23 @@ Scenario load(Node root, const std::string& origin, const std::string& stem,
   if (const auto refused = checkCoreParams(s)) {
     ctx.failAt(refused->key, refused->what);
   }
+  if (s.sim.t_max_s / s.sim.dt_s > kScenarioMaxSteps) {
+    ctx.failAt("sim.t_max_s", "needs more than " + formatNumber(kScenarioMaxSteps) + " steps of sim.dt_s (got " +
+                                  formatNumber(s.sim.t_max_s) + " s at " + formatNumber(s.sim.dt_s) + " s)");
+  }
+  if (!s.outputs.dir.empty()) {
+    if (const std::string problem = pathProblem(s.outputs.dir); !problem.empty()) {
+      ctx.failAt("outputs.dir", "the folder name " + problem);
+    }
+  }
   if (s.name.empty()) {
     s.name = stem;
+    if (const std::string problem = fileNameProblem(s.name); !problem.empty()) {
+      throw ScenarioError(printable(origin) + ": the scenario name taken from the file name " + problem +
+                          " (give the key 'name')");
+    }
+  } else if (const std::string problem = fileNameProblem(s.name); !problem.empty()) {
+    ctx.failAt("name", "must be usable as a folder name (out/<name>): it " + problem);
   }
   return s;
 }
@@ -904,12 +964,20 @@ std::string stemOf(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
 }
 
+/// The one YAML document of the text; several documents, or text after `...`, are refused.
 Node parseYaml(const std::string& text, const std::string& origin) {
+  std::vector<Node> docs;
   try {
-    return YAML::Load(text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + printable(e.msg));
   }
+  if (docs.size() > 1) {
+    const int line = nodeLine(docs[1]);
+    throw ScenarioError(origin + ":" + std::to_string(line > 0 ? line : 1) +
+                        ": a second YAML document (after '---' or '...'); a scenario file holds one document");
+  }
+  return docs.empty() ? Node() : docs.front();
 }
 
 }  // namespace
@@ -946,13 +1014,13 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ScenarioError(path + ": cannot open the scenario file");
+  std::string text;
+  try {
+    text = readInputFile(path, kMaxScenarioBytes, "scenario file");
+  } catch (const InputFileError& e) {
+    throw ScenarioError(e.what());
   }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return loadScenarioFromString(buf.str(), path, overrides);
+  return loadScenarioFromString(text, path, overrides);
 }
 
 }  // namespace auvlos::sim

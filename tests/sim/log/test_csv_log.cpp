@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +21,16 @@ namespace {
 using sim_test::readAll;
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+/// Files beside `path` named like its temporaries (`<path>.tmp.XXXXXX`).
+int temporariesOf(const std::string& path) {
+  const std::filesystem::path p(path);
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(p.parent_path())) {
+    n += entry.path().filename().string().rfind(p.filename().string() + ".tmp", 0) == 0 ? 1 : 0;
+  }
+  return n;
+}
 
 std::string tempName(const char* stem) {
   return std::string("/tmp/auvlos_") + stem + "_" + std::to_string(::getpid()) + ".csv";
@@ -78,12 +89,13 @@ TEST_CASE("a run that fails mid-way leaves the earlier log intact and no tempora
       s.t_s = i * 0.1;
       log.write(s);
     }
-    REQUIRE(exists(path + ".tmp"));  // the rows go to the temporary
+    REQUIRE(exists(log.tempPath()));  // the rows go to the temporary
+    CHECK(log.tempPath().rfind(path + ".tmp.", 0) == 0);
     throw std::runtime_error("plant failed");
   };
   CHECK_THROWS_AS(failing_run(), std::runtime_error);
   CHECK(readAll(path) == "earlier run\n");
-  CHECK_FALSE(exists(path + ".tmp"));
+  CHECK(temporariesOf(path) == 0);
 
   // A completed run replaces it.
   {
@@ -93,7 +105,7 @@ TEST_CASE("a run that fails mid-way leaves the earlier log intact and no tempora
     log.commit();
   }
   CHECK(readAll(path).rfind("t_s,", 0) == 0);
-  CHECK_FALSE(exists(path + ".tmp"));
+  CHECK(temporariesOf(path) == 0);
   std::remove(path.c_str());
 }
 

@@ -46,9 +46,12 @@ struct CampaignVariation {
   double current_direction_rad{3.141592653589793};  ///< direction offset from the scenario's mean in [-r, r] [rad]
 };
 
+/// Most runs in one campaign (docs/input-limits.md); also the most shards.
+inline constexpr std::size_t kMaxCampaignRuns = 1000000;
+
 /// What one campaign is: how many runs, the campaign seed, the variation.
 struct CampaignConfig {
-  std::size_t runs{100};           ///< number of runs, >= 1
+  std::size_t runs{100};           ///< number of runs, in [1, kMaxCampaignRuns]
   std::uint64_t seed{1};           ///< campaign seed
   CampaignVariation variation{};   ///< per-run variation ranges
 };
@@ -60,7 +63,7 @@ struct Shard {
   std::size_t count{1};  ///< N, >= 1
 };
 
-/// Parse "K/N". @throws CampaignError unless 0 <= K < N.
+/// Parse "K/N" (digits only). @throws CampaignError unless 0 <= K < N <= kMaxCampaignRuns.
 Shard parseShard(const std::string& spec);
 
 /// First and one-past-last run index of a shard.

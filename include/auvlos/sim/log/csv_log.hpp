@@ -28,7 +28,7 @@ void appendNumber(std::string& out, double value);
 
 class CsvLog {
  public:
-  /// Start `<path>.tmp` and write the header.
+  /// Start a temporary beside `path` (AtomicFile) and write the header.
   explicit CsvLog(const std::string& path);
   void write(const TickSample& s);
   /// Complete the log: rename it over `path`.
@@ -36,6 +36,8 @@ class CsvLog {
   /// Drop the partial log (also what the destructor does without `commit()`).
   void discard() noexcept { file_.discard(); }
   const std::string& path() const { return file_.path(); }
+  /// The temporary the rows go to until `commit()`.
+  const std::string& tempPath() const { return file_.tempPath(); }
 
  private:
   AtomicFile file_;
