@@ -109,8 +109,6 @@ std::string printable(const std::string& text, std::size_t max_bytes) {
       out += "\\t";
     } else if (c == '\r') {
       out += "\\r";
-    } else if (c == '\\') {
-      out += "\\\\";
     } else if (len == 0 || c < 0x20 || c == 0x7F) {
       out += hexByte(c);
     } else {

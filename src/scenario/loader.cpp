@@ -167,7 +167,9 @@ Range any() { return Range{}; }
 Range closed(double lo, double hi) { return Range{lo, hi, false, false}; }
 Range openClosed(double lo, double hi) { return Range{lo, hi, true, false}; }
 
-double parseNumber(const Node& n, const std::string& key, const Context& ctx, const Range& range) {
+/// A finite number in `range`; integers (bounded by their own ranges) skip the magnitude bound.
+double parseNumber(const Node& n, const std::string& key, const Context& ctx, const Range& range,
+                   bool bounded = true) {
   if (!n.IsScalar()) {
     ctx.fail(key, n, "must be a number (got " + shown(n) + ")");
   }
@@ -178,19 +180,19 @@ double parseNumber(const Node& n, const std::string& key, const Context& ctx, co
   if (!std::isfinite(v)) {
     ctx.fail(key, n, "must be finite (got " + scalarText(n) + ")");
   }
-  if (std::fabs(v) > kScenarioMaxMagnitude) {
-    ctx.fail(key, n, "must be at most " + formatNumber(kScenarioMaxMagnitude) + " in magnitude (got " + scalarText(n) +
-                         ")");
-  }
   if (!range.contains(v)) {
     ctx.fail(key, n, "must be " + range.text() + " (got " + scalarText(n) + ")");
+  }
+  if (bounded && std::fabs(v) > kScenarioMaxMagnitude) {
+    ctx.fail(key, n, "must be at most " + formatNumber(kScenarioMaxMagnitude) + " in magnitude (got " + scalarText(n) +
+                         ")");
   }
   return v;
 }
 
 long long parseInteger(const Node& n, const std::string& key, const Context& ctx,
                        const Range& range) {
-  const double v = parseNumber(n, key, ctx, any());
+  const double v = parseNumber(n, key, ctx, any(), false);
   if (v != std::floor(v) || std::fabs(v) > 9.0e15) {
     ctx.fail(key, n, "must be an integer (got " + scalarText(n) + ")");
   }

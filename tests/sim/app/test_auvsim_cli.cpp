@@ -3,12 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
+#include "auvlos/sim/log/output_dir.hpp"
 #include "sim/sim_test_support.hpp"
 
 #ifndef AUVSIM_EXE
@@ -87,4 +90,167 @@ TEST_CASE("a completed mission exits with 0 and writes both outputs", "[auvsim]"
   CHECK(r.exit_code == 0);
   CHECK(readAll(out + "/log.csv").rfind("t_s,x_m,y_m,z_m,", 0) == 0);
   CHECK(readAll(out + "/summary.json").find("\"status\": \"completed\"") != std::string::npos);
+}
+
+// --- hostile input ------------------------------------------------------------------------------
+
+namespace {
+
+/// auvsim started without a shell, in `cwd`: every argument arrives as it is.
+Run auvsimArgs(std::vector<std::string> args, const std::string& cwd = "") {
+  args.insert(args.begin(), AUVSIM_EXE);
+  return sim_test::runArgs(args, "auvsim_cli", cwd);
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::size_t lineCount(const std::string& text) {
+  std::size_t n = 0;
+  for (const char c : text) {
+    n += c == '\n' ? 1 : 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a scenario name full of shell syntax reaches no shell and names its folder as written", "[auvsim][hostile]") {
+  const std::string dir = freshDir("hostile_name");
+  const std::string name = "x'; touch PWNED; echo '$(touch PWNED2)`touch PWNED3`\"; touch PWNED4 #";
+  std::ofstream(dir + "/s.yaml") << "name: '" << "x''; touch PWNED; echo ''$(touch PWNED2)`touch PWNED3`\"; touch PWNED4 #"
+                                 << "'\nwaypoints: [[0, 0, 5], [60, 0, 5]]\nsim: {t_max_s: 5}\noutputs: {plots: true}\n";
+  // With the plot hook on: the name reaches the plot script as one argument, never a shell.
+  const Run r = auvsimArgs({dir + "/s.yaml", "--quiet"}, dir);
+  CHECK((r.exit_code == 0 || r.exit_code == 1));
+  for (const char* pwned : {"PWNED", "PWNED2", "PWNED3", "PWNED4"}) {
+    CAPTURE(pwned);
+    CHECK_FALSE(exists(dir + "/" + pwned));
+    CHECK_FALSE(exists(dir + "/out/" + pwned));
+  }
+  CHECK(readAll(dir + "/out/" + name + "/log.csv").rfind("t_s,", 0) == 0);
+}
+
+TEST_CASE("names and paths that would leave or corrupt the output folder are refused naming the problem",
+          "[auvsim][hostile]") {
+  const auto [file, fragment] = GENERATE(table<std::string, std::string>({
+      {"name_path_separator.yaml", ":2: key 'name': must be usable as a folder name (out/<name>): it contains a path "
+                                   "separator '/' at byte 2"},
+      {"name_nul.yaml", ":2: key 'name': must not contain a NUL character"},
+      {"name_control.yaml", ":2: key 'name': must be usable as a folder name (out/<name>): it contains a control "
+                            "character (\\x0A) at byte 4"},
+      {"name_invalid_utf8.yaml", ":2: key 'name': the text is not valid UTF-8 (byte 3 is \\xFF)"},
+      {"multi_document.yaml", ":4: a second YAML document"},
+      {"text_after_end.yaml", ":4: a second YAML document"},
+      {"huge_coordinate.yaml", ":2: key 'waypoints[1][0]': must be [-1e+06, 1e+06] (got 1e300)"},
+      {"tiny_dt.yaml", ":4: key 'sim.dt_s': must be [0.0001, 1] (got 1e-300)"},
+      {"block_value.yaml", ":4: key 'guidance.lookahead_m': must be a number (got 'ten\\nmetres\\n')"},
+  }));
+  CAPTURE(file);
+  const std::string dir = freshDir("refused");
+  const Run r = auvsimArgs({sourceDir() + "/tests/scenarios_bad/" + file, "--quiet", "--no-plots"}, dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains(file + fragment));
+  CHECK(lineCount(r.err) == 1);  // one message, one line
+  CHECK_FALSE(exists(dir + "/out"));
+  // An output path with a control character is refused before anything is created.
+  const Run bad_out = auvsimArgs({sourceDir() + "/scenarios/three_wp.yaml", "--out", dir + "/a\nb", "--quiet"});
+  CHECK(bad_out.exit_code == 2);
+  CHECK_THAT(bad_out.err, Catch::Matchers::Contains("contains a control character (\\x0A)"));
+  CHECK(lineCount(bad_out.err) == 1);
+}
+
+TEST_CASE("a scenario path that is a folder missing or too large says what failed", "[auvsim][hostile]") {
+  const std::string dir = freshDir("paths");
+  const Run folder = auvsimArgs({dir, "--quiet"});
+  CHECK(folder.exit_code == 2);
+  CHECK_THAT(folder.err, Catch::Matchers::Contains(dir + ": is a folder, not a scenario file"));
+  const Run missing = auvsimArgs({dir + "/none.yaml", "--quiet"});
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.err, Catch::Matchers::Contains("none.yaml: cannot open the scenario file: No such file"));
+  // 8 MB of waypoints: refused by its size before any parsing.
+  {
+    std::ofstream big(dir + "/big.yaml");
+    big << "waypoints:\n";
+    const std::string row = "  - [1, 2, 3]\n";
+    for (std::size_t bytes = 0; bytes < 8u << 20; bytes += row.size()) {
+      big << row;
+    }
+  }
+  const Run big = auvsimArgs({dir + "/big.yaml", "--quiet"});
+  CHECK(big.exit_code == 2);
+  CHECK_THAT(big.err, Catch::Matchers::Contains("big.yaml: larger than the 256 KiB limit of a scenario file"));
+  // Below the size limit, a long list is refused by its length before its items are read.
+  {
+    std::ofstream many(dir + "/many.yaml");
+    many << "waypoints: [";
+    for (int i = 0; i < 20000; ++i) {
+      many << (i == 0 ? "" : ",") << "[" << i << ",0,5]";
+    }
+    many << "]\n";
+  }
+  const Run many = auvsimArgs({dir + "/many.yaml", "--quiet"});
+  CHECK(many.exit_code == 2);
+  CHECK_THAT(many.err, Catch::Matchers::Contains("many.yaml:1: key 'waypoints': at most 256 waypoints (got 20000)"));
+  CHECK_FALSE(exists(dir + "/out"));
+}
+
+TEST_CASE("an output folder that is a file is an output error not a mission outcome", "[auvsim][hostile]") {
+  const std::string dir = freshDir("file_out");
+  std::ofstream(dir + "/taken") << "a file\n";
+  const std::string scenario = sourceDir() + "/scenarios/three_wp.yaml";
+  for (const std::string& out : {dir + "/taken", dir + "/taken/sub"}) {
+    CAPTURE(out);
+    const Run r = auvsimArgs({scenario, "--out", out, "--quiet", "--no-plots", "--set", "sim.t_max_s=5"});
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.err, Catch::Matchers::Contains("taken is a file, not a folder"));
+  }
+  CHECK(readAll(dir + "/taken") == "a file\n");
+}
+
+TEST_CASE("a second run into a locked output folder is refused and the first run's files stay whole",
+          "[auvsim][hostile]") {
+  const std::string dir = freshDir("locked");
+  const std::string scenario = sourceDir() + "/scenarios/three_wp.yaml";
+  std::ofstream(dir + "/log.csv") << "earlier\n";
+  {
+    // This test process is the first run: it holds the folder's lock.
+    const auvlos::sim::OutputLock first(dir);
+    const Run second = auvsimArgs({scenario, "--out", dir, "--quiet", "--no-plots", "--set", "sim.t_max_s=5"});
+    CHECK(second.exit_code == 3);
+    CHECK_THAT(second.err, Catch::Matchers::Contains("is in use by another run"));
+    CHECK(readAll(dir + "/log.csv") == "earlier\n");
+  }
+  // Two auvsim processes at once: whichever order they run in, the log is one run's, whole.
+  const std::vector<std::string> args{AUVSIM_EXE, scenario, "--out", dir, "--quiet", "--no-plots",
+                                      "--set", "sim.t_max_s=120"};
+  std::vector<pid_t> pids;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) {
+      argv.push_back(const_cast<char*>(a.c_str()));
+    }
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    REQUIRE(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) == 0);
+    pids.push_back(pid);
+  }
+  int refused = 0;
+  for (const pid_t pid : pids) {
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(WIFEXITED(status));
+    const int code = WEXITSTATUS(status);
+    CHECK((code == 1 || code == 3));  // 120 s ends at the time limit, or refused
+    refused += code == 3 ? 1 : 0;
+  }
+  CHECK(refused <= 1);
+  const std::string log = readAll(dir + "/log.csv");
+  REQUIRE(log.rfind("t_s,", 0) == 0);
+  CHECK(log.find("t_s,", 1) == std::string::npos);  // one header: rows of one run only
+  const Run alone = auvsimArgs({scenario, "--out", dir + "/alone", "--quiet", "--no-plots", "--set", "sim.t_max_s=120"});
+  CHECK(alone.exit_code == 1);
+  CHECK(log == readAll(dir + "/alone/log.csv"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);  // no temporary left
+  }
 }

@@ -198,6 +198,21 @@ TEST_CASE("every file of the malformed corpus gives its one message with file li
       {"too_many_waypoints.yaml", "too_many_waypoints.yaml:2: key 'waypoints': at most 256 waypoints (got 257)"},
       {"too_many_obstacles.yaml", "too_many_obstacles.yaml:4: key 'planner.obstacles': at most 16 obstacles (got 17)"},
       {"nav_fault_offset.yaml", "nav_fault_offset.yaml:5: key 'navigation.faults[1].offset_m': only a jump has an offset"},
+      // Hostile or absurd input: refused before it can be misread, overflow or exhaust memory.
+      {"multi_document.yaml", "multi_document.yaml:4: a second YAML document"},
+      {"text_after_end.yaml", "text_after_end.yaml:4: a second YAML document"},
+      {"name_path_separator.yaml", "name_path_separator.yaml:2: key 'name': must be usable as a folder name "
+                                   "(out/<name>): it contains a path separator '/' at byte 2"},
+      {"name_nul.yaml", "name_nul.yaml:2: key 'name': must not contain a NUL character (at byte 1)"},
+      {"name_control.yaml", "name_control.yaml:2: key 'name': must be usable as a folder name (out/<name>): it "
+                            "contains a control character (\\x0A) at byte 4"},
+      {"name_invalid_utf8.yaml", "name_invalid_utf8.yaml:2: key 'name': the text is not valid UTF-8 (byte 3 is \\xFF)"},
+      {"huge_coordinate.yaml", "huge_coordinate.yaml:2: key 'waypoints[1][0]': must be [-1e+06, 1e+06] (got 1e300)"},
+      {"huge_value.yaml", "huge_value.yaml:4: key 'guidance.lookahead_m': must be at most 1e+09 in magnitude"},
+      {"tiny_dt.yaml", "tiny_dt.yaml:4: key 'sim.dt_s': must be [0.0001, 1] (got 1e-300)"},
+      {"too_many_steps.yaml", "too_many_steps.yaml:5: key 'sim.t_max_s': needs more than 1e+09 steps"},
+      {"block_value.yaml", "block_value.yaml:4: key 'guidance.lookahead_m': must be a number (got 'ten\\nmetres\\n')"},
+      {"too_many_faults.yaml", "too_many_faults.yaml:4: key 'navigation.faults': at most 256 faults (got 257)"},
   }));
   CAPTURE(file);
   const std::string path = sourceDir() + "/tests/scenarios_bad/" + file;

@@ -21,8 +21,8 @@ std::string fileNameProblem(const std::string& name);
 /// character, valid UTF-8 ('/' is allowed). Else the first problem.
 std::string pathProblem(const std::string& path);
 
-/// `text` on one line for a message: control characters, bytes of invalid UTF-8 and
-/// backslashes written as escapes (\n, \t, \xNN, \\), cut after `max_bytes` with "...".
+/// `text` on one line for a message: control characters and bytes of invalid UTF-8 written
+/// as escapes (\n, \t, \r, \xNN), cut after `max_bytes` with "...".
 std::string printable(const std::string& text, std::size_t max_bytes = 200);
 
 }  // namespace auvlos::sim

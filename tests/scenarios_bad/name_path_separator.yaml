@@ -1,0 +1,3 @@
+# error class: a name that would leave out/ (path separator)
+name: ../../etc/x
+waypoints: [[0, 0, 5], [100, 0, 5]]
