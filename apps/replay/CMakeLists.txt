@@ -3,7 +3,7 @@ if(NOT TARGET auvlos::sim)
   return()
 endif()
 add_executable(auvreplay main.cpp)
-target_link_libraries(auvreplay PRIVATE auvlos::sim)
+target_link_libraries(auvreplay PRIVATE auvlos::sim CLI11::CLI11)
 auvlos_set_warnings(auvreplay)
 
 # The command-line tests in test_sim run the built auvreplay. test_sim is created later (tests/

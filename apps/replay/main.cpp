@@ -1,8 +1,8 @@
 /// @file
 /// auvreplay: run a scenario's guidance (and controllers) on a navigation log, one output row
 /// per input row (docs/replay.md).
-/// Exit codes: 0 replayed, 2 bad input (scenario, navigation log or command line; no output
-/// file is created or modified).
+/// Exit codes (docs/exit-codes.md): 0 replayed, 2 bad input (scenario, navigation log or
+/// command line; no output file is created or modified), 3 the output could not be written.
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -10,35 +10,33 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "auvlos/sim/log/exit_codes.hpp"
+#include "auvlos/sim/log/output_dir.hpp"
+#include "auvlos/sim/log/safe_name.hpp"
+#include "auvlos/sim/log/tool_main.hpp"
 #include "auvlos/sim/replay/navlog.hpp"
 #include "auvlos/sim/replay/replay.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 
 namespace {
 
-constexpr int kExitBadInput = 2;
+namespace sim = auvlos::sim;
 
-const char* const kHelp = R"(usage: auvreplay [options] SCENARIO.yaml NAVLOG.csv
+constexpr const char* kTool = "auvreplay";
 
-Feed a navigation log (CSV of time and position, optionally attitude, surge
+const char* const kDescription = R"(Feed a navigation log (CSV of time and position, optionally attitude, surge
 speed and body rates) to the guidance of a waypoint scenario and write the
 guidance outputs for every row: t_s, psi_d_rad, theta_d_rad, u_d_mps, segment,
 x_e_m, y_e_m, z_e_m, V_e_m2, switched, finished, status; when the log has
 heading, pitch, surge, q and r also the controller commands delta_r_cmd_rad,
 delta_s_cmd_rad, n_cmd_rpm, command_status. Columns are found by header name
-(aliases: docs/replay.md). auvsim's log.csv is a valid navigation log.
+(aliases: docs/replay.md). auvsim's log.csv is a valid navigation log.)";
 
-options:
-  --set KEY=VALUE   override any scenario key before validation (repeatable,
-                    later wins), e.g. --set guidance.law=ilos
-  --out FILE        write the CSV to FILE (atomically: temporary + rename);
-                    default: standard output
-  --quiet           print nothing but errors
-  --help            this text
-
-exit codes: 0 replayed (rows the guidance refused carry its status); 2 bad
+const char* const kFooter = R"(exit codes: 0 replayed (rows the guidance refused carry its status); 2 bad
 input (scenario, navigation log or command line; no output file is created or
-modified).
+modified); 3 the output could not be written.
 )";
 
 struct Options {
@@ -49,52 +47,40 @@ struct Options {
   bool quiet{false};
 };
 
-[[noreturn]] void usageError(const std::string& what) {
-  std::cerr << "auvreplay: " << what << " (see --help)\n";
-  std::exit(kExitBadInput);
-}
-
+/// Parse the command line; exits 0 for --help, 2 for a bad command line.
 Options parseArgs(int argc, char** argv) {
   Options o;
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) {
-        usageError(std::string(name) + " needs a value");
-      }
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      std::exit(0);
-    } else if (a == "--set") {
-      o.overrides.push_back(value("--set"));
-    } else if (a.rfind("--set=", 0) == 0) {
-      o.overrides.push_back(a.substr(6));
-    } else if (a == "--out") {
-      o.out = value("--out");
-    } else if (a.rfind("--out=", 0) == 0) {
-      o.out = a.substr(6);
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      usageError("unknown option '" + a + "'");
-    } else {
-      positional.push_back(a);
+  CLI::App app{kDescription, kTool};
+  app.add_option("SCENARIO.yaml", o.scenario, "the scenario file")->required();
+  app.add_option("NAVLOG.csv", o.navlog, "the navigation log")->required();
+  app.add_option("--set", o.overrides,
+                 "override any scenario key before validation (repeatable, later wins), e.g. --set guidance.law=ilos")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  app.add_option("--out", o.out,
+                 "write the CSV to FILE (atomically: a temporary beside it, renamed); default: standard output")
+      ->type_name("FILE");
+  app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+  app.footer(kFooter);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help
+      std::exit(app.exit(e));
+    }
+    sim::printError(kTool, std::string(e.what()) + " (see --help)");
+    std::exit(sim::kExitBadInput);
+  }
+  if (!o.out.empty()) {
+    if (const std::string problem = sim::pathProblem(o.out); !problem.empty()) {
+      sim::printError(kTool, "--out '" + o.out + "' " + problem + " (see --help)");
+      std::exit(sim::kExitBadInput);
     }
   }
-  if (positional.size() != 2) {
-    usageError("expected SCENARIO.yaml and NAVLOG.csv, got " + std::to_string(positional.size()) + " file argument(s)");
-  }
-  o.scenario = positional[0];
-  o.navlog = positional[1];
   return o;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using namespace auvlos::sim;
   const Options opt = parseArgs(argc, argv);
   Scenario scenario;
@@ -105,13 +91,13 @@ int main(int argc, char** argv) {
     log = readNavLog(opt.navlog);
     rows = replayLog(scenario, log);
   } catch (const ScenarioError& e) {
-    std::cerr << "auvreplay: " << e.what() << "\n";
+    printError(kTool, e.what());
     return kExitBadInput;
   } catch (const NavLogError& e) {
-    std::cerr << "auvreplay: " << e.what() << "\n";
+    printError(kTool, e.what());
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "auvreplay: " << opt.scenario << ": " << e.what() << "\n";
+    printError(kTool, opt.scenario + ": " + e.what());
     return kExitBadInput;
   }
   const bool with_commands = log.hasControlInputs();
@@ -125,9 +111,9 @@ int main(int argc, char** argv) {
     } else {
       writeReplayCsv(opt.out, rows, with_commands);
     }
-  } catch (const std::exception& e) {
-    std::cerr << "auvreplay: " << e.what() << "\n";
-    return kExitBadInput;
+  } catch (const OutputError& e) {
+    printError(kTool, e.what());
+    return kExitOutputError;
   }
   if (!opt.quiet) {
     std::map<std::string, std::size_t> held;
@@ -137,7 +123,7 @@ int main(int argc, char** argv) {
       }
     }
     std::ostream& info = opt.out.empty() ? std::cerr : std::cout;
-    info << "auvreplay: " << rows.size() << " rows from " << opt.navlog << ", law " << toString(scenario.guidance.law);
+    info << "auvreplay: " << rows.size() << " rows from " << printable(opt.navlog) << ", law " << toString(scenario.guidance.law);
     for (const auto& [status, count] : held) {
       info << ", " << count << " held (" << status << ")";
     }
@@ -151,8 +137,14 @@ int main(int argc, char** argv) {
       info << ", no commands (missing " << missing << ")\n";
     }
     if (!opt.out.empty()) {
-      info << "wrote " << opt.out << "\n";
+      info << "wrote " << printable(opt.out) << "\n";
     }
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sim::guardedMain(kTool, [&] { return run(argc, argv); });
 }

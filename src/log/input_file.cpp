@@ -39,10 +39,6 @@ std::string sizeText(std::size_t bytes) {
 
 std::string readInputFile(const std::string& path, std::size_t max_bytes, const char* what) {
   const std::string shown = printable(path);
-  const std::string problem = pathProblem(path);
-  if (!problem.empty()) {
-    throw InputFileError(shown + ": the name of the " + what + " " + problem);
-  }
   Fd f;
   f.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (f.fd < 0) {

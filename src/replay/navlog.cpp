@@ -2,10 +2,16 @@
 /// Navigation-log reader: header by name with aliases, strict numeric cells.
 #include "auvlos/sim/replay/navlog.hpp"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <optional>
+
+#include "auvlos/sim/log/safe_name.hpp"
 
 namespace auvlos::sim {
 namespace {
@@ -53,7 +59,27 @@ std::optional<double> parseNumber(const std::string& cell) {
 }
 
 [[noreturn]] void fail(const std::string& origin, std::size_t line, const std::string& what) {
-  throw NavLogError(origin + ":" + std::to_string(line) + ": " + what);
+  throw NavLogError(printable(origin) + ":" + std::to_string(line) + ": " + printable(what));
+}
+
+/// The next line without its '\n' (false at the end of the input); a line longer than
+/// kMaxNavLogLineBytes is refused before it is read whole.
+bool readLine(std::istream& in, std::string& line, const std::string& origin, std::size_t line_no) {
+  line.clear();
+  char c = 0;
+  while (in.get(c)) {
+    if (c == '\n') {
+      return true;
+    }
+    if (line.size() == kMaxNavLogLineBytes) {
+      fail(origin, line_no, "line longer than " + std::to_string(kMaxNavLogLineBytes) + " bytes");
+    }
+    line += c;
+  }
+  if (in.bad()) {
+    fail(origin, line_no, std::string("read error: ") + std::strerror(errno));
+  }
+  return !line.empty();
 }
 
 /// Where a quantity is in the file: cell index and unit scale.
@@ -133,7 +159,7 @@ NavLog parseNavLog(std::istream& in, const std::string& origin) {
   NavLog log;
   log.origin = origin;
   std::string line;
-  if (!std::getline(in, line) || trim(line).empty()) {
+  if (!readLine(in, line, origin, 1) || trim(line).empty()) {
     fail(origin, 1, "no header line");
   }
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) {
@@ -149,10 +175,13 @@ NavLog parseNavLog(std::istream& in, const std::string& origin) {
   log.has_yaw_rate = where[kYawRate].has_value();
 
   std::size_t line_no = 1;
-  while (std::getline(in, line)) {
+  while (readLine(in, line, origin, line_no + 1)) {
     ++line_no;
     if (trim(line).empty()) {
       continue;
+    }
+    if (log.rows.size() == kMaxNavLogRows) {
+      fail(origin, line_no, "more than " + std::to_string(kMaxNavLogRows) + " data rows");
     }
     const std::vector<std::string> cells = splitCells(line);
     if (cells.size() != header.size()) {
@@ -183,9 +212,6 @@ NavLog parseNavLog(std::istream& in, const std::string& origin) {
     s.nav.yaw_rate_radps = v[kYawRate];
     log.rows.push_back(s);
   }
-  if (in.bad()) {
-    fail(origin, line_no, "read error");
-  }
   if (log.rows.empty()) {
     fail(origin, line_no, "no data rows");
   }
@@ -193,9 +219,17 @@ NavLog parseNavLog(std::istream& in, const std::string& origin) {
 }
 
 NavLog readNavLog(const std::string& path) {
+  const std::string shown = printable(path);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    throw NavLogError(shown + ": cannot open the navigation log: " + std::strerror(errno));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    throw NavLogError(shown + ": is a folder, not a navigation log");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw NavLogError(path + ": cannot open the navigation log");
+    throw NavLogError(shown + ": cannot open the navigation log: " + std::strerror(errno));
   }
   return parseNavLog(in, path);
 }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <fcntl.h>
+#include <filesystem>
 #include <spawn.h>
 #include <sstream>
 #include <string>
@@ -36,7 +37,8 @@ inline std::string readAll(const std::string& path) {
 /// An empty folder /tmp/<stem>_<pid>, made afresh.
 inline std::string freshDir(const std::string& stem) {
   const std::string dir = "/tmp/" + stem + "_" + std::to_string(::getpid());
-  REQUIRE(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()) == 0);
+  std::filesystem::remove_all(dir);
+  REQUIRE(std::filesystem::create_directories(dir));
   return dir;
 }
 
@@ -46,20 +48,6 @@ struct CommandRun {
   std::string out;
   std::string err;
 };
-
-/// Runs `command` through the shell with its stdout and stderr captured in temporary files
-/// named after `stem` and this process.
-inline CommandRun runCaptured(const std::string& command, const std::string& stem) {
-  const std::string base = "/tmp/" + stem + "_" + std::to_string(::getpid());
-  const int status = std::system((command + " > " + base + ".out 2> " + base + ".err").c_str());
-  CommandRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readAll(base + ".out");
-  r.err = readAll(base + ".err");
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return r;
-}
 
 /// Runs `argv` (argv[0] an absolute path) without a shell, in the folder `cwd` (unless it is
 /// empty), with its stdout and stderr captured in temporary files named after `stem`: every
@@ -91,6 +79,17 @@ inline CommandRun runArgs(const std::vector<std::string>& argv, const std::strin
   std::remove((base + ".out").c_str());
   std::remove((base + ".err").c_str());
   return r;
+}
+
+/// Runs `command`, split at blanks into the program and its arguments (no quoting: each
+/// word arrives as it is written), like runArgs.
+inline CommandRun runCaptured(const std::string& command, const std::string& stem) {
+  std::vector<std::string> argv;
+  std::istringstream words(command);
+  for (std::string w; words >> w;) {
+    argv.push_back(w);
+  }
+  return runArgs(argv, stem);
 }
 
 }  // namespace sim_test

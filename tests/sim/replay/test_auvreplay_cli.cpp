@@ -89,7 +89,7 @@ TEST_CASE("a missing navigation log or a scenario without waypoints exits with c
   const std::string dir = freshDir("missing");
   Run r = auvreplay(sourceDir() + "/scenarios/three_wp.yaml " + dir + "/none.csv --out " + dir + "/replay.csv");
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "auvreplay: " + dir + "/none.csv: cannot open the navigation log\n");
+  CHECK(r.err == "auvreplay: " + dir + "/none.csv: cannot open the navigation log: No such file or directory\n");
   CHECK_FALSE(std::ifstream(dir + "/replay.csv").good());
   std::ofstream(dir + "/nav.csv") << "t_s,x_m,y_m,z_m\n0,0,0,5\n";
   r = auvreplay(sourceDir() + "/scenarios/orbit_field.yaml " + dir + "/nav.csv --out " + dir + "/replay.csv");
@@ -151,6 +151,40 @@ TEST_CASE("the simulator's log.csv replays end to end with commands and the same
         "t_s,psi_d_rad,theta_d_rad,u_d_mps,segment,x_e_m,y_e_m,z_e_m,V_e_m2,switched,finished,status\n"
         "0,0,0,1.3,0,0,0,0,0,0,0,ok\n"
         "0.02,0,0,1.3,0,0.026,0,0,0,0,0,ok\n");
+}
+
+
+TEST_CASE("a navigation log path that is a folder or a hostile name says what failed and writes nothing",
+          "[replay][hostile]") {
+  const std::string dir = freshDir("hostile");
+  const std::string scenario = sourceDir() + "/scenarios/three_wp.yaml";
+  const auto replay = [](std::vector<std::string> args) {
+    args.insert(args.begin(), AUVREPLAY_EXE);
+    return sim_test::runArgs(args, "auvreplay_cli");
+  };
+  Run r = replay({scenario, dir, "--out", dir + "/replay.csv"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "auvreplay: " + dir + ": is a folder, not a navigation log\n");
+  // A file name with shell syntax and a line break is read as that file, and messages stay on one line.
+  const std::string odd = dir + "/n'; touch PWNED; echo '\nx.csv";
+  std::ofstream(odd) << "t_s,x_m,y_m,z_m\n0,0,0,5\n0.1,1,zero,5\n";
+  r = replay({scenario, odd, "--out", dir + "/replay.csv"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("touch PWNED; echo '\\nx.csv:3: column 'y_m': not a number (got 'zero')"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(std::ifstream(dir + "/PWNED").good());
+  // A line without an end is refused once it passes the line limit, not read whole.
+  std::ofstream(dir + "/long.csv") << "t_s,x_m,y_m,z_m\n" << std::string(1u << 20, '1');
+  r = replay({scenario, dir + "/long.csv", "--out", dir + "/replay.csv"});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("long.csv:2: line longer than 4096 bytes"));
+  // An output that cannot be written is an output error (3), not bad input.
+  std::ofstream(dir + "/nav.csv") << "t_s,x_m,y_m,z_m\n0,0,0,5\n";
+  std::ofstream(dir + "/file") << "x\n";
+  r = replay({scenario, dir + "/nav.csv", "--out", dir + "/file/replay.csv"});
+  CHECK(r.exit_code == 3);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("cannot create a temporary file beside"));
+  CHECK_FALSE(std::ifstream(dir + "/replay.csv").good());
 }
 
 #endif  // AUVREPLAY_EXE

@@ -18,6 +18,11 @@
 
 namespace auvlos::sim {
 
+/// Input limits of the reader (docs/input-limits.md): checked while reading, so a huge or
+/// endless input fails once it passes them, without being held in memory first.
+inline constexpr std::size_t kMaxNavLogRows = 2000000;     ///< data rows (11 h at 50 Hz)
+inline constexpr std::size_t kMaxNavLogLineBytes = 4096;   ///< bytes of one line
+
 /// The one error the reader throws; `what()` is the complete, user-facing message.
 class NavLogError : public std::runtime_error {
  public:
@@ -64,7 +69,8 @@ struct NavLog {
 };
 
 /// Read a navigation log file.
-/// @throws NavLogError naming file, line and column
+/// @throws NavLogError naming file, line and column; or saying the path is a folder, cannot
+///         be opened (and why) or cannot be read
 NavLog readNavLog(const std::string& path);
 
 /// Same, from a stream (`origin` names it in messages).
