@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../common/cli_parse.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
@@ -80,21 +81,9 @@ Options parseArgs(int argc, char** argv) {
       },
       "print the table of scenario keys (Markdown) and exit");
   app.footer(kFooter);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) {  // --help
-      std::exit(app.exit(e));
-    }
-    sim::printError(kTool, std::string(e.what()) + " (see --help)");
-    std::exit(sim::kExitBadInput);
-  }
-  if (!o.out_dir.empty()) {
-    if (const std::string problem = sim::pathProblem(o.out_dir); !problem.empty()) {
-      sim::printError(kTool, "--out '" + o.out_dir + "' " + problem);
-      std::exit(sim::kExitBadInput);
-    }
-  }
+  std::vector<std::string> args = auvlos::apps::argsOf(argc, argv);
+  auvlos::apps::parseOrExit(app, args, kTool);
+  auvlos::apps::requireUsablePath(kTool, "--out", o.out_dir);
   return o;
 }
 

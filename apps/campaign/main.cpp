@@ -19,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../common/cli_parse.hpp"
 #include "auvlos/sim/campaign/campaign.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
@@ -59,10 +60,7 @@ written (folder not creatable, in use by another run, disk full).
 constexpr unsigned long long kMaxThreads = 1024;
 constexpr double kMaxOffsetDeg = 360.0;  // heading and direction offsets [deg]
 
-[[noreturn]] void usageError(const std::string& what) {
-  sim::printError(kTool, what + " (see --help)");
-  std::exit(sim::kExitBadInput);
-}
+[[noreturn]] void usageError(const std::string& what) { auvlos::apps::usageError(kTool, what); }
 
 struct Options {
   bool merge{false};
@@ -152,18 +150,8 @@ Options parseArgs(int argc, char** argv) {
   app.add_flag("--no-plots", no_plots, "do not draw the histograms");
   app.add_flag("--quiet", o.quiet, "no progress bar and no summary lines");
   app.footer(kFooter);
-  std::vector<std::string> args;
-  for (int i = argc - 1; i >= first; --i) {
-    args.emplace_back(argv[i]);  // CLI11 takes them in reverse order
-  }
-  try {
-    app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) {  // --help
-      std::exit(app.exit(e));
-    }
-    usageError(e.what());
-  }
+  std::vector<std::string> args = auvlos::apps::argsOf(argc, argv, first);
+  auvlos::apps::parseOrExit(app, args, kTool);
   o.plots = !no_plots;
   auto& v = o.config.variation;
   if (!runs.empty()) {
@@ -213,11 +201,7 @@ Options parseArgs(int argc, char** argv) {
       usageError("--set '" + text + "' " + problem);
     }
   }
-  if (!o.out_dir.empty()) {
-    if (const std::string problem = sim::pathProblem(o.out_dir); !problem.empty()) {
-      usageError("--out '" + o.out_dir + "' " + problem);
-    }
-  }
+  auvlos::apps::requireUsablePath(kTool, "--out", o.out_dir);
   if (o.merge) {
     if (o.inputs.empty()) {
       usageError("merge needs the shard folders");

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../common/cli_parse.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
@@ -62,21 +63,9 @@ Options parseArgs(int argc, char** argv) {
       ->type_name("FILE");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
   app.footer(kFooter);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) {  // --help
-      std::exit(app.exit(e));
-    }
-    sim::printError(kTool, std::string(e.what()) + " (see --help)");
-    std::exit(sim::kExitBadInput);
-  }
-  if (!o.out.empty()) {
-    if (const std::string problem = sim::pathProblem(o.out); !problem.empty()) {
-      sim::printError(kTool, "--out '" + o.out + "' " + problem + " (see --help)");
-      std::exit(sim::kExitBadInput);
-    }
-  }
+  std::vector<std::string> args = auvlos::apps::argsOf(argc, argv);
+  auvlos::apps::parseOrExit(app, args, kTool);
+  auvlos::apps::requireUsablePath(kTool, "--out", o.out);
   return o;
 }
 
