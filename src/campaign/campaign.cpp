@@ -2,8 +2,6 @@
 /// Monte-Carlo campaigns: seeded draws, the thread pool, KPI CSV, summary, manifest, merge.
 #include "auvlos/sim/campaign/campaign.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -17,7 +15,10 @@
 #include <sstream>
 #include <thread>
 
+#include "../log/json_out.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
+#include "auvlos/sim/log/input_file.hpp"
+#include "auvlos/sim/log/safe_name.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/summary.hpp"
 #include "auvlos/sim/scenario/run.hpp"
@@ -103,14 +104,17 @@ KpiRow kept(KpiRow row) {
   return row;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw CampaignError(path + ": cannot be read");
+/// Largest campaign.json read [bytes] (its overrides are the only free-length part).
+constexpr std::size_t kMaxManifestBytes = 1024 * 1024;
+/// Largest kpi.csv read [bytes]: a row is under 400 bytes, kMaxCampaignRuns rows fit.
+constexpr std::size_t kMaxKpiCsvBytes = 512 * 1024 * 1024;
+
+std::string readFile(const std::string& path, std::size_t max_bytes) {
+  try {
+    return readInputFile(path, max_bytes, "campaign file");
+  } catch (const InputFileError& e) {
+    throw CampaignError(e.what());
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// The manifest without its shard: what every shard of one campaign shares.
@@ -307,6 +311,9 @@ std::vector<KpiRow> parseKpiCsv(const std::string& text, const std::string& orig
       f.push_back(cell);
     }
     const auto bad = [&](const std::string& why) { return CampaignError(origin + ":" + std::to_string(line_no) + ": " + why); };
+    if (rows.size() == kMaxCampaignRuns) {
+      throw bad("more than " + std::to_string(kMaxCampaignRuns) + " runs");
+    }
     if (f.size() != 15) {
       throw bad("expected 15 fields, got " + std::to_string(f.size()));
     }
@@ -405,61 +412,82 @@ CampaignSummary summarise(const std::vector<KpiRow>& rows) {
 
 std::string toJson(const CampaignSummary& s, const std::string& scenario_name, const CampaignConfig& config) {
   const auto stats = [](const MetricStats& m) {
-    return "{\"count\": " + std::to_string(m.count) + ", \"mean\": " + jsonNumber(m.mean) +
-           ", \"min\": " + jsonNumber(m.min) + ", \"p50\": " + jsonNumber(m.p50) + ", \"p90\": " + jsonNumber(m.p90) +
-           ", \"p95\": " + jsonNumber(m.p95) + ", \"p99\": " + jsonNumber(m.p99) + ", \"max\": " + jsonNumber(m.max) +
-           "}";
+    nlohmann::ordered_json j;
+    j["count"] = m.count;
+    j["mean"] = jsonNumber(m.mean);
+    j["min"] = jsonNumber(m.min);
+    j["p50"] = jsonNumber(m.p50);
+    j["p90"] = jsonNumber(m.p90);
+    j["p95"] = jsonNumber(m.p95);
+    j["p99"] = jsonNumber(m.p99);
+    j["max"] = jsonNumber(m.max);
+    return j;
   };
-  std::string statuses;
+  nlohmann::ordered_json statuses = nlohmann::ordered_json::object();
   for (const auto& [name, count] : s.statuses) {
-    statuses += (statuses.empty() ? "" : ", ") + jsonQuoted(name) + ": " + std::to_string(count);
+    statuses[name] = count;
   }
-  return "{\n  \"scenario\": " + jsonQuoted(scenario_name) + ",\n  \"campaign_runs\": " + std::to_string(config.runs) +
-         ",\n  \"seed\": " + std::to_string(config.seed) + ",\n  \"runs\": " + std::to_string(s.runs) +
-         ",\n  \"reached\": " + std::to_string(s.reached) + ",\n  \"success_rate\": " + jsonNumber(s.success_rate) +
-         ",\n  \"statuses\": {" + statuses + "},\n  \"time_s\": " + stats(s.time_s) +
-         ",\n  \"cross_track_rms_m\": " + stats(s.cross_track_rms_m) +
-         ",\n  \"cross_track_max_m\": " + stats(s.cross_track_max_m) +
-         ",\n  \"final_position_error_m\": " + stats(s.final_position_error_m) + "\n}\n";
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario_name;
+  j["campaign_runs"] = config.runs;
+  j["seed"] = config.seed;
+  j["runs"] = s.runs;
+  j["reached"] = s.reached;
+  j["success_rate"] = jsonNumber(s.success_rate);
+  j["statuses"] = statuses;
+  j["time_s"] = stats(s.time_s);
+  j["cross_track_rms_m"] = stats(s.cross_track_rms_m);
+  j["cross_track_max_m"] = stats(s.cross_track_max_m);
+  j["final_position_error_m"] = stats(s.final_position_error_m);
+  return jsonText(j);
 }
 
 // --- manifest, files, merge --------------------------------------------------------------------
 
 std::string toJson(const CampaignManifest& m) {
   const CampaignVariation& v = m.config.variation;
-  std::string overrides;
-  for (const std::string& o : m.overrides) {
-    overrides += (overrides.empty() ? "" : ", ") + jsonQuoted(o);
-  }
-  return "{\n  \"scenario\": " + jsonQuoted(m.scenario) + ",\n  \"runs\": " + std::to_string(m.config.runs) +
-         ",\n  \"seed\": " + std::to_string(m.config.seed) + ",\n  \"shard\": \"" + shardText(m.shard) +
-         "\",\n  \"overrides\": [" + overrides + "],\n  \"variation\": {\"position_m\": " + number(v.position_m) +
-         ", \"depth_m\": " + number(v.depth_m) + ", \"heading_rad\": " + number(v.heading_rad) +
-         ", \"current_speed_min_mps\": " + number(v.current_speed_min_mps) +
-         ", \"current_speed_max_mps\": " + number(v.current_speed_max_mps) +
-         ", \"current_direction_rad\": " + number(v.current_direction_rad) + "}\n}\n";
+  nlohmann::ordered_json variation;
+  variation["position_m"] = jsonNumber(v.position_m);
+  variation["depth_m"] = jsonNumber(v.depth_m);
+  variation["heading_rad"] = jsonNumber(v.heading_rad);
+  variation["current_speed_min_mps"] = jsonNumber(v.current_speed_min_mps);
+  variation["current_speed_max_mps"] = jsonNumber(v.current_speed_max_mps);
+  variation["current_direction_rad"] = jsonNumber(v.current_direction_rad);
+  nlohmann::ordered_json j;
+  j["scenario"] = m.scenario;
+  j["runs"] = m.config.runs;
+  j["seed"] = m.config.seed;
+  j["shard"] = shardText(m.shard);
+  j["overrides"] = m.overrides;
+  j["variation"] = variation;
+  return jsonText(j);
 }
 
 CampaignManifest readManifest(const std::string& path) {
   CampaignManifest m;
   try {
-    const YAML::Node root = YAML::Load(readFile(path));
-    m.scenario = root["scenario"].as<std::string>();
-    m.config.runs = root["runs"].as<std::size_t>();
-    m.config.seed = root["seed"].as<std::uint64_t>();
-    m.shard = parseShard(root["shard"].as<std::string>());
-    for (const auto& o : root["overrides"]) {
-      m.overrides.push_back(o.as<std::string>());
+    const nlohmann::json root = nlohmann::json::parse(readFile(path, kMaxManifestBytes));
+    m.scenario = root.at("scenario").get<std::string>();
+    m.config.runs = root.at("runs").get<std::size_t>();
+    m.config.seed = root.at("seed").get<std::uint64_t>();
+    m.shard = parseShard(root.at("shard").get<std::string>());
+    for (const auto& o : root.at("overrides")) {
+      m.overrides.push_back(o.get<std::string>());
     }
-    const YAML::Node v = root["variation"];
-    m.config.variation.position_m = v["position_m"].as<double>();
-    m.config.variation.depth_m = v["depth_m"].as<double>();
-    m.config.variation.heading_rad = v["heading_rad"].as<double>();
-    m.config.variation.current_speed_min_mps = v["current_speed_min_mps"].as<double>();
-    m.config.variation.current_speed_max_mps = v["current_speed_max_mps"].as<double>();
-    m.config.variation.current_direction_rad = v["current_direction_rad"].as<double>();
-  } catch (const YAML::Exception& e) {
-    throw CampaignError(path + ": not a campaign manifest (" + e.what() + ")");
+    const nlohmann::json& v = root.at("variation");
+    m.config.variation.position_m = v.at("position_m").get<double>();
+    m.config.variation.depth_m = v.at("depth_m").get<double>();
+    m.config.variation.heading_rad = v.at("heading_rad").get<double>();
+    m.config.variation.current_speed_min_mps = v.at("current_speed_min_mps").get<double>();
+    m.config.variation.current_speed_max_mps = v.at("current_speed_max_mps").get<double>();
+    m.config.variation.current_direction_rad = v.at("current_direction_rad").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw CampaignError(printable(path) + ": not a campaign manifest (" + printable(e.what()) + ")");
+  }
+  try {
+    requireValid(m.config);
+  } catch (const CampaignError& e) {
+    throw CampaignError(printable(path) + ": not a campaign manifest (" + e.what() + ")");
   }
   return m;
 }
@@ -516,7 +544,7 @@ std::pair<CampaignManifest, std::vector<KpiRow>> mergeShards(const std::vector<s
   for (std::size_t k = 0; k < count; ++k) {
     const std::string& dir = dirs[static_cast<std::size_t>(seen[k])];
     const std::string path = dir + "/kpi.csv";
-    const std::vector<KpiRow> rows = parseKpiCsv(readFile(path), path);
+    const std::vector<KpiRow> rows = parseKpiCsv(readFile(path, kMaxKpiCsvBytes), path);
     const RunRange range = shardRange(manifests.front().config.runs, Shard{k, count});
     if (rows.size() != range.end - range.begin) {
       throw CampaignError(path + ": " + std::to_string(rows.size()) + " runs, shard " + shardText(Shard{k, count}) +

@@ -3,8 +3,11 @@
 #include "auvlos/sim/log/summary.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "auvlos/sim/log/csv_log.hpp"
+#include "auvlos/sim/log/safe_name.hpp"
+#include "json_out.hpp"
 
 namespace auvlos::sim {
 namespace {
@@ -20,67 +23,52 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
-std::string jsonNumber(double v) {
+nlohmann::ordered_json jsonNumber(double v) {
   if (!std::isfinite(v)) {
-    return "null";
+    return nullptr;
   }
-  std::string out;
-  appendNumber(out, v);
-  return out;
+  std::string text;
+  appendNumber(text, v);  // 9 significant digits, as the CSV keeps them
+  return std::strtod(text.c_str(), nullptr);
 }
 
-std::string jsonQuoted(const std::string& v) {
-  std::string out = "\"";
-  for (const char c : v) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+std::string jsonText(const nlohmann::ordered_json& j) {
+  // Text that is not valid UTF-8 is written with U+FFFD in its place: the file stays JSON.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 std::string toJson(const Summary& s) {
-  std::string out = "{\n";
-  const auto field = [&out](const char* key, const std::string& value, bool last = false) {
-    out += std::string("  \"") + key + "\": " + value + (last ? "\n" : ",\n");
-  };
-  field("scenario", jsonQuoted(s.scenario));
-  field("status", jsonQuoted(s.status));
-  field("reached", s.reached ? "true" : "false");
-  field("waypoints_reached", std::to_string(s.waypoints_reached));
-  field("waypoints_total", std::to_string(s.waypoints_total));
-  field("sim_time_s", jsonNumber(s.sim_time_s));
-  field("path_length_m", jsonNumber(s.path_length_m));
-  field("captured", s.captured ? "true" : "false");
-  field("capture_time_s", jsonNumber(s.capture_time_s));
-  field("cross_track_rms_m", jsonNumber(s.cross_track_rms_m));
-  field("cross_track_max_m", jsonNumber(s.cross_track_max_m));
-  field("vertical_track_rms_m", jsonNumber(s.vertical_track_rms_m));
-  field("vertical_track_max_m", jsonNumber(s.vertical_track_max_m));
-  field("final_position_error_m", jsonNumber(s.final_position_error_m));
-  field("wall_time_s", jsonNumber(s.wall_time_s));
-  field("real_time_factor", jsonNumber(s.real_time_factor));
-  field("nav_fault_ticks", std::to_string(s.nav_fault_ticks));
-  field("nav_non_finite_ticks", std::to_string(s.nav_non_finite_ticks));
-  field("nav_stale_ticks", std::to_string(s.nav_stale_ticks));
-  field("nav_jump_ticks", std::to_string(s.nav_jump_ticks));
-  field("nav_jumps_accepted", std::to_string(s.nav_jumps_accepted));
-  field("nav_dead_reckoned_ticks", std::to_string(s.nav_dead_reckoned_ticks));
-  field("nav_held_ticks", std::to_string(s.nav_held_ticks));
-  field("exit_code", std::to_string(s.exit_code), true);
-  return out + "}\n";
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["status"] = s.status;
+  j["reached"] = s.reached;
+  j["waypoints_reached"] = s.waypoints_reached;
+  j["waypoints_total"] = s.waypoints_total;
+  j["sim_time_s"] = jsonNumber(s.sim_time_s);
+  j["path_length_m"] = jsonNumber(s.path_length_m);
+  j["captured"] = s.captured;
+  j["capture_time_s"] = jsonNumber(s.capture_time_s);
+  j["cross_track_rms_m"] = jsonNumber(s.cross_track_rms_m);
+  j["cross_track_max_m"] = jsonNumber(s.cross_track_max_m);
+  j["vertical_track_rms_m"] = jsonNumber(s.vertical_track_rms_m);
+  j["vertical_track_max_m"] = jsonNumber(s.vertical_track_max_m);
+  j["final_position_error_m"] = jsonNumber(s.final_position_error_m);
+  j["wall_time_s"] = jsonNumber(s.wall_time_s);
+  j["real_time_factor"] = jsonNumber(s.real_time_factor);
+  j["nav_fault_ticks"] = s.nav_fault_ticks;
+  j["nav_non_finite_ticks"] = s.nav_non_finite_ticks;
+  j["nav_stale_ticks"] = s.nav_stale_ticks;
+  j["nav_jump_ticks"] = s.nav_jump_ticks;
+  j["nav_jumps_accepted"] = s.nav_jumps_accepted;
+  j["nav_dead_reckoned_ticks"] = s.nav_dead_reckoned_ticks;
+  j["nav_held_ticks"] = s.nav_held_ticks;
+  j["exit_code"] = s.exit_code;
+  return jsonText(j);
 }
 
 std::string toText(const Summary& s) {
   std::string out;
-  out += "scenario        " + s.scenario + "\n";
+  out += "scenario        " + printable(s.scenario) + "\n";
   out += "status          " + s.status + (s.reached ? " (mission completed)\n" : " (mission failed)\n");
   out += "waypoints       " + std::to_string(s.waypoints_reached) + " of " + std::to_string(s.waypoints_total) +
          " reached\n";

@@ -41,3 +41,9 @@ auvlos_scenario_test(orbit_field 0 "reached=true" "captured=true" "cross_track_m
 # 1 s; the jump and its end each taken over), and the mission still completed.
 auvlos_scenario_test(nav_faults 0 "reached=true" "waypoints_reached=2" "nav_non_finite_ticks=50" "nav_held_ticks=50"
                      "nav_stale_ticks>0" "nav_jumps_accepted=2" "nav_jump_ticks>0" "final_position_error_m<1")
+
+# The command-line tests parse the JSON the tools write (RFC 8259) with nlohmann/json.
+if(TARGET test_sim)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  target_link_libraries(test_sim PRIVATE nlohmann_json::nlohmann_json)
+endif()

@@ -11,6 +11,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "auvlos/sim/log/output_dir.hpp"
 #include "sim/sim_test_support.hpp"
 
@@ -253,4 +255,23 @@ TEST_CASE("a second run into a locked output folder is refused and the first run
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);  // no temporary left
   }
+}
+
+TEST_CASE("the summary JSON is valid for names with quotes backslashes and non-ASCII text", "[auvsim][hostile]") {
+  const std::string dir = freshDir("json");
+  const std::string name = "q\"uote \\back\\slash \u00e9t\u00e9 \u6f5c\u6c34 {\"a\": [1]} <script>";
+  nlohmann::json scenario;
+  scenario["name"] = name;
+  scenario["waypoints"] = {{0, 0, 5}, {60, 0, 5}};
+  scenario["sim"] = {{"t_max_s", 5}};
+  std::ofstream(dir + "/s.yaml") << scenario.dump();  // JSON is YAML
+  const Run r = auvsimArgs({dir + "/s.yaml", "--quiet", "--no-plots"}, dir);
+  REQUIRE(r.exit_code == 1);  // 5 s: the time limit
+  const std::string text = readAll(dir + "/out/" + name + "/summary.json");
+  nlohmann::json summary;
+  REQUIRE_NOTHROW(summary = nlohmann::json::parse(text));  // throws on anything but RFC 8259 JSON
+  CHECK(summary.at("scenario") == name);
+  CHECK(summary.at("status") == "time_limit");
+  CHECK(summary.at("capture_time_s").is_null());
+  CHECK(summary.at("exit_code") == 1);
 }

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "auvlos/sim/campaign/campaign.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 
@@ -287,4 +289,26 @@ TEST_CASE("a campaign without runs is refused", "[campaign]") {
   c.variation.current_speed_min_mps = 0.5;
   c.variation.current_speed_max_mps = 0.1;
   CHECK_THROWS_AS(sim::runCampaign(sim::Scenario{}, c), sim::CampaignError);
+}
+
+TEST_CASE("campaign JSON files are valid JSON and read back whatever the strings hold", "[campaign]") {
+  sim::CampaignManifest m;
+  m.scenario = "q\"uote \\ \xc3\xa9";
+  m.overrides = {"description=\xff\xfe", "name=a\"b"};
+  m.config.runs = 3;
+  const std::string text = sim::toJson(m);
+  nlohmann::json j;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(text));
+  CHECK(j.at("scenario") == m.scenario);
+  CHECK(j.at("overrides").at(1) == "name=a\"b");
+  sim::CampaignSummary s = sim::summarise({});
+  s.statuses["we\"ird\n"] = 1;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(sim::toJson(s, m.scenario, m.config)));
+  CHECK(j.at("statuses").at("we\"ird\n") == 1);
+  CHECK(j.at("time_s").at("p50").is_null());
+  // Bounds: shard counts and run counts beyond the campaign limit are refused.
+  CHECK_THROWS_AS(sim::parseShard("0/2000000"), sim::CampaignError);
+  sim::CampaignConfig huge;
+  huge.runs = sim::kMaxCampaignRuns + 1;
+  CHECK_THROWS_AS(sim::runCampaign(sim::Scenario{}, huge), sim::CampaignError);
 }

@@ -9,6 +9,10 @@
 #include <string>
 #include <unistd.h>
 
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/summary.hpp"
 #include "sim/sim_test_support.hpp"
@@ -141,4 +145,16 @@ TEST_CASE("track statistics are the RMS and the largest magnitude", "[log]") {
   // rms of {3, -4} = sqrt((9 + 16) / 2)
   CHECK_THAT(stats.rms(), Catch::Matchers::WithinAbs(std::sqrt(12.5), 1e-12));
   CHECK(stats.max() == 4.0);
+}
+
+TEST_CASE("the summary JSON stays valid JSON whatever bytes the strings hold", "[log]") {
+  auvlos::sim::Summary s;
+  s.scenario = std::string("bad \xff\xfe utf-8, a NUL \0 and a\ttab", 31);
+  s.status = "\x01\x1f\"\\";
+  s.sim_time_s = std::numeric_limits<double>::infinity();
+  nlohmann::json j;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(auvlos::sim::toJson(s)));  // RFC 8259, else it throws
+  CHECK(j.at("status") == "\x01\x1f\"\\");
+  CHECK(j.at("sim_time_s").is_null());
+  CHECK(j.at("scenario").get<std::string>().find("\xEF\xBF\xBD") != std::string::npos);  // U+FFFD for bad bytes
 }

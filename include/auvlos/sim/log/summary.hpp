@@ -61,12 +61,8 @@ struct Summary {
   int exit_code{0};                     ///< 0 completed, 1 failed
 };
 
-/// A string as a JSON string literal: quoted, with quote, backslash and control characters escaped.
-std::string jsonQuoted(const std::string& v);
-/// A number as JSON: shortest round-trip text, `null` for NaN and infinities.
-std::string jsonNumber(double v);
-
-/// The summary as a JSON object (one key per line, non-finite numbers as null).
+/// The summary as a JSON object (RFC 8259; one key per line in the documented order, numbers
+/// with 9 significant digits, non-finite numbers as null).
 std::string toJson(const Summary& s);
 /// The summary as a few human-readable lines.
 std::string toText(const Summary& s);
