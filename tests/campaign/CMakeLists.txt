@@ -18,3 +18,30 @@ auvcampaign_bad_input(bad_current_range "MIN must not exceed MAX" ${scenario} --
 add_test(NAME auvcampaign_merge_equals_single
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:auvcampaign> -DMODE=merge -DSCENARIO=${scenario}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${check})
+# Hostile and absurd flags: parsed strictly, bounded, and checked against the scenario's ranges.
+auvcampaign_bad_input(runs_negative_spaced "--runs: not a whole number: ' -1'" ${scenario} "--runs= -1")
+auvcampaign_bad_input(runs_huge "--runs: must be >= 1 and <= 1000000 (got 1000000000)" ${scenario} --runs 1000000000)
+auvcampaign_bad_input(runs_overflow "--runs: must be >= 1 and <= 1000000 (got 99999999999999999999999)" ${scenario}
+                      --runs 99999999999999999999999)
+auvcampaign_bad_input(threads_huge "--threads: must be >= 1 and <= 1024" ${scenario} --runs 2 --threads 100000)
+auvcampaign_bad_input(current_speed_absurd "--current-speed-mps: must be >= 0 and <= 1e+09 (got 1e300)" ${scenario}
+                      --runs 2 --current-speed-mps 0:1e300)
+auvcampaign_bad_input(current_speed_out_of_scenario_range "key 'current.speed_mps': must be [0, 3] (got 5)" ${scenario}
+                      --runs 2 --current-speed-mps 0:5)
+auvcampaign_bad_input(heading_out_of_range "--heading-deg: must be >= 0 and <= 360" ${scenario} --runs 2
+                      --heading-deg 1e300)
+auvcampaign_bad_input(position_out_of_range "key 'initial.position_ned_m[0]': must be [-1e+06, 1e+06]" ${scenario}
+                      --runs 2 --set "initial.position_ned_m=[10, 0, 5]" --position-m 999999.5)
+auvcampaign_bad_input(shard_huge "--shard '0/999999999': at most 1000000 shards" ${scenario} --runs 2
+                      --shard 0/999999999)
+auvcampaign_bad_input(merge_folder_missing "cannot open the campaign file" merge ${CMAKE_CURRENT_BINARY_DIR}/nowhere
+                      --out ${CMAKE_CURRENT_BINARY_DIR}/merged_nowhere)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/a_file "not a folder\n")
+add_test(NAME auvcampaign_output_folder_is_a_file
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:auvcampaign> -DMODE=bad -DCODE=3
+                 "-DEXPECT=a_file is a file, not a folder"
+                 "-DARGS=${scenario};--runs;1;--set;sim.t_max_s=5;--out;${CMAKE_CURRENT_BINARY_DIR}/a_file/sub"
+                 -P ${check})
+add_test(NAME auvcampaign_hostile_names_and_concurrent_runs
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:auvcampaign> -DMODE=hostile -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${check})

@@ -1,16 +1,74 @@
-# cmake -DEXE=auvcampaign -DMODE=bad -DEXPECT=text -DARGS=a;b -P check_cli.cmake
-#   the command exits 2 and its stderr contains EXPECT
+# cmake -DEXE=auvcampaign -DMODE=bad -DEXPECT=text -DARGS=a;b [-DCODE=3] -P check_cli.cmake
+#   the command exits 2 (or CODE) and its stderr contains EXPECT, on one line
+# cmake -DEXE=auvcampaign -DMODE=hostile -DWORK=dir -P check_cli.cmake
+#   a scenario name full of shell syntax reaches no shell (plots on) and names the default
+#   folder as written; its JSON files parse; two campaigns started at once into one folder
+#   leave one campaign's whole files (the second is refused with 3, or runs after the first)
 # cmake -DEXE=auvcampaign -DMODE=merge -DSCENARIO=file -DWORK=dir -P check_cli.cmake
 #   a short campaign run whole and as two shards: the merged kpi.csv and summary.json equal
 #   the whole run's byte for byte, and a merge of one shard of two exits 2
 if(MODE STREQUAL "bad")
+  if(NOT DEFINED CODE)
+    set(CODE 2)
+  endif()
   execute_process(COMMAND ${EXE} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 2)
-    message(FATAL_ERROR "expected exit code 2, got '${rc}'\nstdout: ${out}\nstderr: ${err}")
+  if(NOT rc EQUAL CODE)
+    message(FATAL_ERROR "expected exit code ${CODE}, got '${rc}'\nstdout: ${out}\nstderr: ${err}")
   endif()
   string(FIND "${err}" "${EXPECT}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "stderr does not say '${EXPECT}':\n${err}")
+  endif()
+  string(REGEX MATCHALL "\n" breaks "${err}")
+  list(LENGTH breaks lines)
+  if(NOT lines EQUAL 1)
+    message(FATAL_ERROR "stderr is not one line:\n${err}")
+  endif()
+elseif(MODE STREQUAL "hostile")
+  set(dir ${WORK}/cli_hostile)
+  file(REMOVE_RECURSE ${dir})
+  file(MAKE_DIRECTORY ${dir})
+  set(name "x'; touch PWNED; echo '$(touch PWNED2)`touch PWNED3`\"; touch PWNED4 #")
+  file(WRITE ${dir}/s.yaml "name: 'x''; touch PWNED; echo ''$(touch PWNED2)`touch PWNED3`\"; touch PWNED4 #'\n"
+                           "waypoints: [[0, 0, 5], [60, 0, 5]]\nsim: {t_max_s: 5}\n")
+  execute_process(COMMAND ${EXE} s.yaml --runs 2 --threads 1 --quiet WORKING_DIRECTORY ${dir}
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 1)
+    message(FATAL_ERROR "hostile-name campaign exited '${rc}' (expected 1, the time limit): ${err}")
+  endif()
+  foreach(pwned PWNED PWNED2 PWNED3 PWNED4)
+    if(EXISTS ${dir}/${pwned} OR EXISTS ${dir}/out/${pwned})
+      message(FATAL_ERROR "the scenario name ran a command: ${pwned} exists")
+    endif()
+  endforeach()
+  set(out "${dir}/out/campaign_${name}")
+  foreach(f summary.json campaign.json)
+    if(NOT EXISTS "${out}/${f}")
+      message(FATAL_ERROR "no ${f} in the folder named after the scenario: ${out}")
+    endif()
+    file(READ "${out}/${f}" text)
+    string(JSON got ERROR_VARIABLE json_error GET "${text}" scenario)
+    if(json_error OR NOT got STREQUAL name)
+      message(FATAL_ERROR "${f} is not valid JSON naming the scenario (${json_error}):\n${text}")
+    endif()
+  endforeach()
+  # Two campaigns at once into one folder (a pipeline runs its commands concurrently).
+  set(args s.yaml --runs 40 --threads 1 --quiet --no-plots --out ${dir}/shared)
+  execute_process(COMMAND ${EXE} ${args} COMMAND ${EXE} ${args} WORKING_DIRECTORY ${dir}
+                  RESULTS_VARIABLE codes ERROR_VARIABLE err)
+  list(FIND codes 1 first_ok)
+  list(FILTER codes EXCLUDE REGEX "^(1|3)$")
+  if(first_ok EQUAL -1 OR codes)
+    message(FATAL_ERROR "concurrent campaigns: exit codes not 1 and 1-or-3: ${err}")
+  endif()
+  file(STRINGS ${dir}/shared/kpi.csv rows)
+  list(LENGTH rows n)
+  if(NOT n EQUAL 41)
+    message(FATAL_ERROR "concurrent campaigns: kpi.csv has ${n} lines, expected a header and 40 rows")
+  endif()
+  file(GLOB temporaries ${dir}/shared/*.tmp*)
+  if(temporaries)
+    message(FATAL_ERROR "temporaries left: ${temporaries}")
   endif()
 elseif(MODE STREQUAL "merge")
   set(common ${SCENARIO} --runs 5 --seed 11 --set sim.t_max_s=20 --no-plots --quiet --threads 2)
