@@ -16,11 +16,12 @@
 /// Conventions: NED, x north, y east [m]; the plane z = 0 (all obstacles and goals in it).
 /// Output (OUT_DIR): grid_*.csv (one row per node, x outer, y inner), streamline_*.csv and
 /// fields.json with the parameters and the points to mark. Exit 0 on success, 2 on a bad
-/// command line or an output that cannot be written, 1 when a field refuses its parameters.
+/// command line, 3 for an output that cannot be written, 1 when a field refuses its parameters.
 #include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -29,6 +30,9 @@
 #include <string>
 #include <sys/stat.h>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "auvlos/field/landmark_field.hpp"
 #include "auvlos/field/line_field.hpp"
@@ -45,10 +49,9 @@ using Vec3 = auvlos::Vec3<double>;
 
 constexpr int kExitFieldError = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitOutputError = 3;  // docs/exit-codes.md
 
-const char* const kHelp = R"(usage: auvfields OUT_DIR
-
-Sample the potential fields and vector fields of auvlos on grids and write
+const char* const kHelp = R"(Writes
   OUT_DIR/grid_attractive.csv      x_m,y_m,U_att            (seed Fig. 1)
   OUT_DIR/grid_repulsive.csv       x_m,y_m,U_rep,clearance_m (seed Fig. 2)
   OUT_DIR/grid_local_minimum.csv   x_m,y_m,U,F_x,F_y        (seed Fig. 3)
@@ -59,8 +62,8 @@ Sample the potential fields and vector fields of auvlos on grids and write
   OUT_DIR/fields.json              parameters and the points to mark
 NED plane z = 0: x north, y east [m]. Then draw them with
   /usr/bin/python3 apps/fields/plot_fields.py OUT_DIR
-exit codes: 0 written; 1 a field refused its parameters; 2 bad command line or
-the output cannot be written.
+exit codes: 0 written; 1 a field refused its parameters; 2 bad command line;
+3 the output cannot be written.
 )";
 
 /// A regular grid over [min, max] in each axis with the given spacing [m].
@@ -123,8 +126,6 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.9g", std::isfinite(v) ? v : std::nan(""));
   return buf;
 }
-
-std::string vec2Json(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + "]"; }
 
 /// A CSV file; throws when it cannot be written.
 class Csv {
@@ -311,51 +312,74 @@ void writeLineField(const std::string& dir) {
   lines.close();
 }
 
-void writeMetadata(const std::string& dir, const LocalMinimum& lm) {
-  std::ofstream out(dir + "/fields.json");
-  out << "{\n"
-      << "  \"attractive\": {\"goal_ned_m\": [0, 0], \"attractive_gain\": " << num(kAttGain)
-      << ", \"switch_distance_m\": " << num(kAttSwitchM) << "},\n"
-      << "  \"repulsive\": {\"center_ned_m\": [0, 0], \"radius_m\": " << num(kRepRadiusM)
-      << ", \"repulsive_gain\": " << num(kRepGain) << ", \"influence_distance_m\": " << num(kRepInfluenceM)
-      << "},\n"
-      << "  \"local_minimum\": {\"start_ned_m\": " << vec2Json(kMinStart) << ", \"goal_ned_m\": " << vec2Json(kMinGoal)
-      << ",\n    \"obstacles\": [";
-  for (std::size_t k = 0; k < kMinObstacles.size(); ++k) {
-    out << (k ? ", " : "") << "{\"center_ned_m\": " << vec2Json(kMinObstacles[k])
-        << ", \"radius_m\": " << num(kMinObstacleRadiusM) << "}";
+/// A number for fields.json: null when it is not finite (JSON has no NaN).
+nlohmann::ordered_json jsonNum(double v) {
+  if (!std::isfinite(v)) {
+    return nullptr;
   }
-  out << "],\n"
-      << "    \"attractive_gain\": " << num(kMinAttGain) << ", \"switch_distance_m\": " << num(kMinAttSwitchM)
-      << ", \"repulsive_gain\": " << num(kMinRepGain) << ", \"influence_distance_m\": " << num(kMinRepInfluenceM)
-      << ",\n"
-      << "    \"streamline_status\": \"" << auvlos::toString(lm.streamline.status) << "\", \"streamline_steps\": "
-      << lm.streamline.steps << ", \"stall_ned_m\": " << vec2Json(lm.streamline.final_pos_ned)
-      << ",\n    \"minimum_ned_m\": " << vec2Json(lm.minimum_ned) << ", \"minimum_potential\": "
-      << num(lm.minimum_potential) << ", \"minimum_force\": " << num(lm.minimum_force)
-      << ", \"minimum_distance_to_goal_m\": " << num((lm.minimum_ned - kMinGoal).norm()) << "},\n"
-      << "  \"line\": {\"origin_ned_m\": [0, 0], \"course_rad\": " << num(kLineCourseRad)
-      << ", \"half_length_m\": " << num(kLineHalfLengthM) << ", \"landmark_spacing_m\": " << num(kLandmarkSpacingM)
-      << ", \"approach_angle_rad\": " << num(kLineApproachRad) << ", \"gain_per_m\": " << num(kLineGainPerM)
-      << "}\n}\n";
+  return std::strtod(num(v).c_str(), nullptr);  // the 9 digits the CSV files keep
+}
+
+nlohmann::ordered_json jsonVec2(const Vec3& v) { return {jsonNum(v.x()), jsonNum(v.y())}; }
+
+void writeMetadata(const std::string& dir, const LocalMinimum& lm) {
+  using Json = nlohmann::ordered_json;
+  Json j;
+  j["attractive"] = {{"goal_ned_m", {0, 0}}, {"attractive_gain", jsonNum(kAttGain)},
+                     {"switch_distance_m", jsonNum(kAttSwitchM)}};
+  j["repulsive"] = {{"center_ned_m", {0, 0}}, {"radius_m", jsonNum(kRepRadiusM)},
+                    {"repulsive_gain", jsonNum(kRepGain)}, {"influence_distance_m", jsonNum(kRepInfluenceM)}};
+  Json obstacles = Json::array();
+  for (const Vec3& c : kMinObstacles) {
+    obstacles.push_back({{"center_ned_m", jsonVec2(c)}, {"radius_m", jsonNum(kMinObstacleRadiusM)}});
+  }
+  Json& m = j["local_minimum"];
+  m["start_ned_m"] = jsonVec2(kMinStart);
+  m["goal_ned_m"] = jsonVec2(kMinGoal);
+  m["obstacles"] = obstacles;
+  m["attractive_gain"] = jsonNum(kMinAttGain);
+  m["switch_distance_m"] = jsonNum(kMinAttSwitchM);
+  m["repulsive_gain"] = jsonNum(kMinRepGain);
+  m["influence_distance_m"] = jsonNum(kMinRepInfluenceM);
+  m["streamline_status"] = auvlos::toString(lm.streamline.status);
+  m["streamline_steps"] = lm.streamline.steps;
+  m["stall_ned_m"] = jsonVec2(lm.streamline.final_pos_ned);
+  m["minimum_ned_m"] = jsonVec2(lm.minimum_ned);
+  m["minimum_potential"] = jsonNum(lm.minimum_potential);
+  m["minimum_force"] = jsonNum(lm.minimum_force);
+  m["minimum_distance_to_goal_m"] = jsonNum((lm.minimum_ned - kMinGoal).norm());
+  j["line"] = {{"origin_ned_m", {0, 0}},
+               {"course_rad", jsonNum(kLineCourseRad)},
+               {"half_length_m", jsonNum(kLineHalfLengthM)},
+               {"landmark_spacing_m", jsonNum(kLandmarkSpacingM)},
+               {"approach_angle_rad", jsonNum(kLineApproachRad)},
+               {"gain_per_m", jsonNum(kLineGainPerM)}};
+  std::ofstream out(dir + "/fields.json");
+  out << j.dump(2) << '\n';
   out.close();
   if (!out) {
     throw std::runtime_error("cannot write " + dir + "/fields.json");
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (argc != 2 || argv[1][0] == '-') {
-    std::cerr << "auvfields: expected one argument OUT_DIR (see --help)\n";
+int run(int argc, char** argv) {
+  std::string dir;
+  CLI::App app{"Sample the potential fields and vector fields of auvlos on grids.", "auvfields"};
+  app.add_option("OUT_DIR", dir, "output folder (created; its parent must exist)")->required();
+  app.footer(kHelp);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help
+      return app.exit(e);
+    }
+    std::cerr << "auvfields: " << e.what() << " (see --help)\n";
     return kExitBadInput;
   }
-  const std::string dir = argv[1];
+  if (dir.find_first_of(std::string("\0\n\r\t", 4)) != std::string::npos) {
+    std::cerr << "auvfields: OUT_DIR must not contain control characters (see --help)\n";
+    return kExitBadInput;
+  }
   try {
     makeDir(dir);
     writeAttractive(dir);
@@ -371,8 +395,18 @@ int main(int argc, char** argv) {
   } catch (const std::logic_error& e) {
     std::cerr << "auvfields: " << e.what() << '\n';
     return kExitFieldError;
-  } catch (const std::exception& e) {
-    std::cerr << "auvfields: " << e.what() << '\n';
-    return kExitBadInput;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // the output could not be written (or memory ran out)
+    std::cerr << "auvfields: " << e.what() << '\n';
+  } catch (...) {
+    std::cerr << "auvfields: unexpected error\n";
+  }
+  return kExitOutputError;
 }
