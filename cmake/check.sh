@@ -165,7 +165,8 @@ stage_fuzz() {
   fi
   command -v clang++ >/dev/null || fail "clang++ not found (Debian packages clang, libclang-rt-14-dev)"
   # target:inputs of the repeatable run
-  local plan=(fuzz_scenario_loader:60000 fuzz_guidance_tick:8000 fuzz_field_planner:10000)
+  local plan=(fuzz_scenario_loader:60000 fuzz_guidance_tick:8000 fuzz_field_planner:10000 fuzz_navlog_reader:30000
+              fuzz_command_line:20000)
   local dir="$BUILD_ROOT/asan"
   [ -f "$dir/CMakeCache.txt" ] || configure asan -DAUVLOS_WERROR=ON
   local targets=("${plan[@]%%:*}")
