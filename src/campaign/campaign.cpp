@@ -105,9 +105,9 @@ KpiRow kept(KpiRow row) {
 }
 
 /// Largest campaign.json read [bytes] (its overrides are the only free-length part).
-constexpr std::size_t kMaxManifestBytes = 1024 * 1024;
+constexpr std::size_t kMaxManifestBytes = std::size_t{1024} * 1024;
 /// Largest kpi.csv read [bytes]: a row is under 400 bytes, kMaxCampaignRuns rows fit.
-constexpr std::size_t kMaxKpiCsvBytes = 512 * 1024 * 1024;
+constexpr std::size_t kMaxKpiCsvBytes = std::size_t{512} * 1024 * 1024;
 
 std::string readFile(const std::string& path, std::size_t max_bytes) {
   try {

@@ -33,7 +33,7 @@ namespace {
 using YAML::Node;
 
 // Input limits (docs/input-limits.md).
-constexpr std::size_t kMaxScenarioBytes = 256 * 1024;  ///< largest scenario file read [bytes]
+constexpr std::size_t kMaxScenarioBytes = std::size_t{256} * 1024;  ///< largest scenario file read [bytes]
 constexpr double kScenarioMaxCoordinate_m = 1e6;        ///< bound on |x|, |y|, |z| of every point [m]
 constexpr std::size_t kScenarioMaxFaults = 256;         ///< most scheduled navigation faults
 constexpr double kScenarioMaxSteps = 1e9;               ///< most simulation steps, sim.t_max_s / sim.dt_s
