@@ -408,7 +408,7 @@ Entry text(std::string key, std::string def, const Ref<std::string>& ref, std::s
 }
 
 Entry vec3(std::string key, const Ref<Vec3<double>>& ref, std::string meaning) {
-  KeyDoc doc{std::move(key), "[x, y, z]", "m", formatVec(ref(defaults())), "finite", std::move(meaning)};
+  KeyDoc doc{std::move(key), "[x, y, z]", "m", formatVec(ref(defaults())), "each in [-1e6, 1e6]", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseVec3(n, k, c);
           }};
