@@ -220,37 +220,8 @@ class Mission {
   /// that advances is given the time since the last one that did (the navigation fix ages, the
   /// integrators integrate over the outage). A call refused for its dt adds nothing.
   Output update(const NavState<T>& nav, T dt_s) noexcept {
-    if (!configured_ || source_ == PathSourceKind::kNone) {
-      return held(Status::kNotInitialized);
-    }
-    if (!isFinite(dt_s)) {
-      return held(Status::kNonFiniteInput);
-    }
-    if (!(dt_s > T(0))) {
-      return held(Status::kInvalidParameter);
-    }
-    const T elapsed_s = dt_s + held_s_;  // since the last tick that advanced
-    const NavCheck<T> check = nav_.update(nav, elapsed_s);
-    if (check.action == NavAction::kHold) {
-      held_s_ = elapsed_s;
-      Output out = held(check.status == Status::kOk ? Status::kNonFiniteInput : check.status);
-      out.navigation = check;
-      return out;
-    }
-    const Status s =
-        source_ == PathSourceKind::kWaypoints ? waypointTick(check.nav, elapsed_s) : fieldTick(check.nav);
-    if (s != Status::kOk) {
-      held_s_ = elapsed_s;
-      Output out = held(s);
-      out.navigation = check;
-      return out;
-    }
-    held_s_ = T(0);
-    last_.navigation = check;
-    last_.source = source_;
-    last_.command = control_.update(last_.reference, check.nav, elapsed_s);
-    last_.status = isValid(last_.command.status) ? last_.guidance.status : last_.command.status;
-    return last_;
+    const Status s = advance(nav, dt_s);
+    return s == Status::kOk ? last_ : held(s);
   }
 
   [[nodiscard]] const Params& params() const noexcept { return params_; }
@@ -309,6 +280,42 @@ class Mission {
     return z0 + clamp(fraction, T(0), T(1)) * (z1 - z0);
   }
 
+  /// One tick written into last_ (built in place: no output temporaries in `update`).
+  /// @return kOk when last_ holds this tick's output, else why nothing advanced (the sample's
+  ///         navigation check is then in held_check_)
+  Status advance(const NavState<T>& nav, T dt_s) noexcept {
+    held_check_ = last_.navigation;
+    if (!configured_ || source_ == PathSourceKind::kNone) {
+      return Status::kNotInitialized;
+    }
+    if (!isFinite(dt_s)) {
+      return Status::kNonFiniteInput;
+    }
+    if (!(dt_s > T(0))) {
+      return Status::kInvalidParameter;
+    }
+    const T elapsed_s = dt_s + held_s_;  // since the last tick that advanced
+    const NavCheck<T> check = nav_.update(nav, elapsed_s);
+    if (check.action == NavAction::kHold) {
+      held_s_ = elapsed_s;
+      held_check_ = check;
+      return check.status == Status::kOk ? Status::kNonFiniteInput : check.status;
+    }
+    const Status s =
+        source_ == PathSourceKind::kWaypoints ? waypointTick(check.nav, elapsed_s) : fieldTick(check.nav);
+    if (s != Status::kOk) {
+      held_s_ = elapsed_s;
+      held_check_ = check;
+      return s;
+    }
+    held_s_ = T(0);
+    last_.navigation = check;
+    last_.source = source_;
+    last_.command = control_.update(last_.reference, check.nav, elapsed_s);
+    last_.status = isValid(last_.command.status) ? last_.guidance.status : last_.command.status;
+    return Status::kOk;
+  }
+
   /// LOS guidance on the waypoint path into last_.guidance and last_.reference.
   Status waypointTick(const NavState<T>& nav, T dt_s) noexcept {
     const LosOutput<T> g = los_.update(nav.pos_ned, dt_s);
@@ -358,6 +365,7 @@ class Mission {
 
   Output held(Status status) const noexcept {
     Output out = last_;
+    out.navigation = held_check_;
     out.status = status;
     out.guidance.status = status;
     out.command.status = status;
@@ -377,6 +385,7 @@ class Mission {
   Vec3<T> last_position_{Vec3<T>::Zero()};  ///< last position fed to a field tick, NED [m]
   bool has_position_{false};            ///< last_position_ is set
   T held_s_{T(0)};                      ///< time of the held calls since the last tick that advanced [s]
+  NavCheck<T> held_check_{};            ///< navigation check of the last held call
   Autopilot<T> control_{};              ///< controller stage
   Output last_{};                       ///< last valid output (held on bad input)
 };

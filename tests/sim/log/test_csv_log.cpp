@@ -2,12 +2,17 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <limits>
 #include <string>
 #include <unistd.h>
+
+#include <limits>
+
+#include <nlohmann/json.hpp>
 
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/summary.hpp"
@@ -21,6 +26,16 @@ namespace {
 using sim_test::readAll;
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+/// Files beside `path` named like its temporaries (`<path>.tmp.XXXXXX`).
+int temporariesOf(const std::string& path) {
+  const std::filesystem::path p(path);
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(p.parent_path())) {
+    n += entry.path().filename().string().rfind(p.filename().string() + ".tmp", 0) == 0 ? 1 : 0;
+  }
+  return n;
+}
 
 std::string tempName(const char* stem) {
   return std::string("/tmp/auvlos_") + stem + "_" + std::to_string(::getpid()) + ".csv";
@@ -85,12 +100,13 @@ TEST_CASE("a run that fails mid-way leaves the earlier log intact and no tempora
       s.t_s = i * 0.1;
       log.write(s);
     }
-    REQUIRE(exists(path + ".tmp"));  // the rows go to the temporary
+    REQUIRE(exists(log.tempPath()));  // the rows go to the temporary
+    CHECK(log.tempPath().rfind(path + ".tmp.", 0) == 0);
     throw std::runtime_error("plant failed");
   };
   CHECK_THROWS_AS(failing_run(), std::runtime_error);
   CHECK(readAll(path) == "earlier run\n");
-  CHECK_FALSE(exists(path + ".tmp"));
+  CHECK(temporariesOf(path) == 0);
 
   // A completed run replaces it.
   {
@@ -100,7 +116,7 @@ TEST_CASE("a run that fails mid-way leaves the earlier log intact and no tempora
     log.commit();
   }
   CHECK(readAll(path).rfind("t_s,", 0) == 0);
-  CHECK_FALSE(exists(path + ".tmp"));
+  CHECK(temporariesOf(path) == 0);
   std::remove(path.c_str());
 }
 
@@ -136,4 +152,16 @@ TEST_CASE("track statistics are the RMS and the largest magnitude", "[log]") {
   // rms of {3, -4} = sqrt((9 + 16) / 2)
   CHECK_THAT(stats.rms(), Catch::Matchers::WithinAbs(std::sqrt(12.5), 1e-12));
   CHECK(stats.max() == 4.0);
+}
+
+TEST_CASE("the summary JSON stays valid JSON whatever bytes the strings hold", "[log]") {
+  auvlos::sim::Summary s;
+  s.scenario = std::string("bad \xff\xfe utf-8, a NUL \0 and a\ttab", 31);
+  s.status = "\x01\x1f\"\\";
+  s.sim_time_s = std::numeric_limits<double>::infinity();
+  nlohmann::json j;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(auvlos::sim::toJson(s)));  // RFC 8259, else it throws
+  CHECK(j.at("status") == "\x01\x1f\"\\");
+  CHECK(j.at("sim_time_s").is_null());
+  CHECK(j.at("scenario").get<std::string>().find("\xEF\xBF\xBD") != std::string::npos);  // U+FFFD for bad bytes
 }
