@@ -945,6 +945,13 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
   return s;
 }
 
+Scenario loadScenarioFromNode(const YAML::Node& root, const std::string& origin,
+                              const std::vector<std::string>& overrides) {
+  Scenario s = load(YAML::Clone(root), origin, stemOf(origin), overrides);
+  s.source_file = origin;
+  return s;
+}
+
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {

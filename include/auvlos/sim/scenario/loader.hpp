@@ -15,6 +15,10 @@
 
 #include "auvlos/sim/scenario/scenario.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace auvlos::sim {
 
 /// The one error the loader throws; `what()` is the complete, user-facing message.
@@ -52,5 +56,10 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 /// Same, from YAML text (`origin` names it in messages).
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,
                                 const std::vector<std::string>& overrides = {});
+
+/// Same, from a YAML tree built in memory (the Python module's dicts). The tree is copied, not
+/// changed. A tree without source marks has no line numbers: messages then name line 1.
+Scenario loadScenarioFromNode(const YAML::Node& root, const std::string& origin,
+                              const std::vector<std::string>& overrides = {});
 
 }  // namespace auvlos::sim

@@ -1,0 +1,65 @@
+/// @file
+/// What the parts of the Python module `auvlos` share: the exception types, the conversions
+/// between Python values and auvlos values, and NumPy arrays that own a C++ buffer.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "auvlos/types.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace auvlos::python {
+
+namespace py = pybind11;
+
+/// The module's exception types (made once by `makeExceptions`).
+struct Exceptions {
+  py::object error;           ///< auvlos.Error, base of the others (RuntimeError)
+  py::object scenario_error;  ///< auvlos.ScenarioError (Error, ValueError): loader messages
+  py::object campaign_error;  ///< auvlos.CampaignError (Error, ValueError)
+  py::object status_error;    ///< auvlos.StatusError (Error): a core or plant status
+};
+Exceptions& exceptions();
+void makeExceptions(py::module_& m);
+
+/// Raise auvlos.StatusError("<where>: <status>") with `.status` = the status name.
+[[noreturn]] void raiseStatus(const std::string& where, const char* status_name);
+
+/// A Python value (dict, list, tuple, str, int, float, bool, None, NumPy scalar or array) as a
+/// YAML tree without source marks. `key` names the position for the TypeError of a value that
+/// has no YAML form.
+YAML::Node toYaml(py::handle value, const std::string& key);
+
+/// `--set` style overrides from None, a list of "key=value" strings or a mapping
+/// {key: value} (values written as YAML flow text).
+std::vector<std::string> overridesOf(py::handle overrides);
+
+/// A 1-D NumPy array over a C++ vector, which the array then owns (no copy).
+template <class V>
+py::array_t<V> adopt(std::vector<V>&& values) {
+  auto* owned = new std::vector<V>(std::move(values));
+  py::capsule free_when_done(owned, [](void* p) { delete static_cast<std::vector<V>*>(p); });
+  return py::array_t<V>(static_cast<py::ssize_t>(owned->size()), owned->data(), free_when_done);
+}
+
+/// A NumPy unicode array ('<U w') from row codes into a table of names (no Python object per row).
+py::array namesArray(const std::vector<unsigned char>& codes, const std::vector<std::string>& names);
+
+/// A float64 array of shape (3,).
+py::array_t<double> toArray(const Vec3<double>& v);
+/// A 3-vector from any sequence of three numbers. @throws ValueError naming `what`
+Vec3<double> toVec3(py::handle value, const char* what);
+
+void bindSim(py::module_& m);
+void bindCore(py::module_& m);
+
+}  // namespace auvlos::python

@@ -1,0 +1,273 @@
+/// @file
+/// The core tick step by step from Python: LOS guidance, the autopilot, and the path follower
+/// that chains them, in double precision, configured from a scenario's keys (the mapping
+/// auvsim uses, include/auvlos/sim/scenario/core_params.hpp) so that Python and auvsim fly
+/// the same parameters. A refused setter raises StatusError; an update that holds its output
+/// (non-finite input, dt <= 0) raises too unless strict=False, when the held output comes back
+/// with its status.
+#include <memory>
+#include <string>
+
+#include "auvlos/autopilot/path_follower.hpp"
+#include "auvlos/sim/scenario/core_params.hpp"
+#include "bindings.hpp"
+#include "scenario_handle.hpp"
+
+namespace auvlos::python {
+
+namespace {
+
+constexpr std::size_t kN = sim::kSimMaxWaypoints;
+using Guidance = LosGuidance<double, kN>;
+using Follower = PathFollower<double, kN>;
+using Path = WaypointPath<double, kN>;
+
+void require(Status s, const char* where) {
+  if (s != Status::kOk) {
+    raiseStatus(where, toString(s));
+  }
+}
+
+/// Waypoints (n, 3) NED [m] and optional per-leg speeds (n,) [m/s] (NaN or 0: the default).
+Path pathOf(const py::object& waypoints, const py::object& speeds) {
+  const auto w = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(waypoints);
+  if (!w || w.ndim() != 2 || w.shape(1) != 3) {
+    throw py::value_error("waypoints: must be an (n, 3) array of NED positions [m]");
+  }
+  py::array_t<double, py::array::c_style | py::array::forcecast> v;
+  if (!speeds.is_none()) {
+    v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(speeds);
+    if (!v || v.ndim() != 1 || v.shape(0) != w.shape(0)) {
+      throw py::value_error("speeds: must be one speed [m/s] per waypoint");
+    }
+  }
+  Path path;
+  for (py::ssize_t i = 0; i < w.shape(0); ++i) {
+    const Vec3<double> p(w.at(i, 0), w.at(i, 1), w.at(i, 2));
+    const double speed = speeds.is_none() ? 0.0 : v.at(i);
+    const Status s = speed > 0.0 ? path.add(p, speed) : path.add(p);
+    if (s != Status::kOk) {
+      raiseStatus("waypoint " + std::to_string(i), toString(s));
+    }
+  }
+  return path;
+}
+
+void checkOutput(Status s, bool strict, const char* where) {
+  if (strict && !isValid(s)) {
+    raiseStatus(where, toString(s));
+  }
+}
+
+class PyGuidance {
+ public:
+  explicit PyGuidance(const ScenarioHandle& h) : los_(std::make_unique<Guidance>()) {
+    require(los_->setParams(sim::losParams(h.scenario)), "LosGuidance.set_params");
+    if (!h.scenario.waypoints.empty()) {
+      require(los_->setPath(sim::waypointPath(h.scenario)), "LosGuidance.set_path");
+    }
+  }
+  void setPath(const py::object& waypoints, const py::object& speeds) {
+    require(los_->setPath(pathOf(waypoints, speeds)), "LosGuidance.set_path");
+  }
+  LosOutput<double> update(const py::object& pos, double dt_s, bool strict) {
+    const LosOutput<double> o = los_->update(toVec3(pos, "pos_ned"), dt_s);
+    checkOutput(o.status, strict, "LosGuidance.update");
+    return o;
+  }
+  void reset() { los_->reset(); }
+  const Guidance& core() const { return *los_; }
+
+ private:
+  std::unique_ptr<Guidance> los_;  // large (the path): on the heap
+};
+
+class PyAutopilot {
+ public:
+  explicit PyAutopilot(const ScenarioHandle& h) {
+    require(ap_.setParams(sim::autopilotParams(h.scenario)), "Autopilot.set_params");
+  }
+  ActuatorCommand<double> update(const AttitudeReference<double>& ref, const NavState<double>& nav, double dt_s,
+                                 bool strict) {
+    const ActuatorCommand<double> c = ap_.update(ref, nav, dt_s);
+    checkOutput(c.status, strict, "Autopilot.update");
+    return c;
+  }
+  void reset() { ap_.reset(); }
+
+ private:
+  Autopilot<double> ap_{};
+};
+
+class PyFollower {
+ public:
+  explicit PyFollower(const ScenarioHandle& h) : f_(std::make_unique<Follower>()) {
+    PathFollowerParams<double> p;
+    p.guidance = sim::losParams(h.scenario);
+    p.control = sim::autopilotParams(h.scenario);
+    require(f_->setParams(p), "PathFollower.set_params");
+    if (!h.scenario.waypoints.empty()) {
+      require(f_->setPath(sim::waypointPath(h.scenario)), "PathFollower.set_path");
+    }
+  }
+  void setPath(const py::object& waypoints, const py::object& speeds) {
+    require(f_->setPath(pathOf(waypoints, speeds)), "PathFollower.set_path");
+  }
+  PathFollowerOutput<double> update(const NavState<double>& nav, double dt_s, bool strict) {
+    const PathFollowerOutput<double> o = f_->update(nav, dt_s);
+    checkOutput(o.status, strict, "PathFollower.update");
+    return o;
+  }
+  void reset() { f_->reset(); }
+  const Follower& core() const { return *f_; }
+
+ private:
+  std::unique_ptr<Follower> f_;  // large (the path): on the heap
+};
+
+template <class C, class M>
+void vecProperty(C& cls, const char* name, M member, const char* doc) {
+  cls.def_property(
+      name, [member](const typename C::type& o) { return toArray(o.*member); },
+      [member, name](typename C::type& o, const py::object& v) { o.*member = toVec3(v, name); }, doc);
+}
+
+}  // namespace
+
+void bindCore(py::module_& m) {
+  auto status_names = py::list();
+  for (int s = 0; s <= static_cast<int>(Status::kIndexOutOfRange); ++s) {
+    status_names.append(toString(static_cast<Status>(s)));
+  }
+  m.attr("STATUS_NAMES") = status_names;
+
+  py::class_<NavState<double>> nav(m, "NavState", R"doc(
+The navigation state one tick needs: position NED [m], attitude [rad] (theta > 0 nose up, psi 0
+north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
+  nav.def(py::init([](const py::object& pos_ned, double roll_rad, double pitch_rad, double heading_rad,
+                      double surge_mps, double pitch_rate_radps, double yaw_rate_radps) {
+             NavState<double> n;
+             n.pos_ned = toVec3(pos_ned, "pos_ned");
+             n.roll_rad = roll_rad;
+             n.pitch_rad = pitch_rad;
+             n.heading_rad = heading_rad;
+             n.surge_mps = surge_mps;
+             n.pitch_rate_radps = pitch_rate_radps;
+             n.yaw_rate_radps = yaw_rate_radps;
+             return n;
+           }),
+           py::arg("pos_ned") = py::make_tuple(0.0, 0.0, 0.0), py::arg("roll_rad") = 0.0, py::arg("pitch_rad") = 0.0,
+           py::arg("heading_rad") = 0.0, py::arg("surge_mps") = 0.0, py::arg("pitch_rate_radps") = 0.0,
+           py::arg("yaw_rate_radps") = 0.0)
+      .def_static("from_plant", [](const py::object& eta, const py::object& nu) {
+            const auto e = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(eta);
+            const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(nu);
+            if (!e || !v || e.ndim() != 1 || v.ndim() != 1 || e.shape(0) != 6 || v.shape(0) != 6) {
+              throw py::value_error("from_plant: eta and nu must be 6 numbers each");
+            }
+            NavState<double> n;
+            n.pos_ned = Vec3<double>(e.at(0), e.at(1), e.at(2));
+            n.roll_rad = e.at(3);
+            n.pitch_rad = e.at(4);
+            n.heading_rad = e.at(5);
+            n.surge_mps = v.at(0);
+            n.pitch_rate_radps = v.at(4);
+            n.yaw_rate_radps = v.at(5);
+            return n;
+          }, py::arg("eta"), py::arg("nu"),
+          "From a plant state: eta [x, y, z, phi, theta, psi], nu [u, v, w, p, q, r] (what auvsim feeds the tick).")
+      .def_readwrite("roll_rad", &NavState<double>::roll_rad)
+      .def_readwrite("pitch_rad", &NavState<double>::pitch_rad)
+      .def_readwrite("heading_rad", &NavState<double>::heading_rad)
+      .def_readwrite("surge_mps", &NavState<double>::surge_mps)
+      .def_readwrite("pitch_rate_radps", &NavState<double>::pitch_rate_radps)
+      .def_readwrite("yaw_rate_radps", &NavState<double>::yaw_rate_radps);
+  vecProperty(nav, "pos_ned", &NavState<double>::pos_ned, "position NED [m], shape (3,)");
+
+  py::class_<AttitudeReference<double>>(m, "AttitudeReference", "What the autopilot tracks this tick.")
+      .def(py::init([](double heading_rad, double pitch_rad, double depth_m, double speed_mps) {
+             return AttitudeReference<double>{heading_rad, pitch_rad, depth_m, speed_mps};
+           }),
+           py::arg("heading_rad") = 0.0, py::arg("pitch_rad") = 0.0, py::arg("depth_m") = 0.0,
+           py::arg("speed_mps") = 0.0)
+      .def_readwrite("heading_rad", &AttitudeReference<double>::heading_rad, "psi_d [rad]")
+      .def_readwrite("pitch_rad", &AttitudeReference<double>::pitch_rad, "theta_d, > 0 nose up [rad] (pitch mode)")
+      .def_readwrite("depth_m", &AttitudeReference<double>::depth_m, "z_d, > 0 down [m] (depth-hold mode)")
+      .def_readwrite("speed_mps", &AttitudeReference<double>::speed_mps, "u_d [m/s]");
+
+  using Cmd = ActuatorCommand<double>;
+  py::class_<Cmd>(m, "ActuatorCommand", "Saturated actuator commands of one tick.")
+      .def_readonly("rudder_rad", &Cmd::rudder_rad, "delta_r,c, > 0 turns to starboard [rad]")
+      .def_readonly("stern_plane_rad", &Cmd::stern_plane_rad, "delta_s,c, > 0 pitches the nose down [rad]")
+      .def_readonly("rpm", &Cmd::rpm, "n_c, propeller speed [rpm]")
+      .def_readonly("pitch_cmd_rad", &Cmd::pitch_cmd_rad, "theta_d the pitch loop tracked [rad]")
+      .def_readonly("rudder_saturated", &Cmd::rudder_saturated)
+      .def_readonly("stern_plane_saturated", &Cmd::stern_plane_saturated)
+      .def_readonly("rpm_saturated", &Cmd::rpm_saturated)
+      .def_property_readonly("status", [](const Cmd& c) { return toString(c.status); }, "auvlos::Status name");
+
+  using Los = LosOutput<double>;
+  py::class_<Los>(m, "LosOutput", "One LOS guidance update (path-frame errors, commands, switching).")
+      .def_readonly("heading_rad", &Los::heading_rad, "psi_d, ssa-wrapped [rad]")
+      .def_readonly("pitch_rad", &Los::pitch_rad, "theta_d, > 0 nose up [rad]")
+      .def_readonly("speed_mps", &Los::speed_mps, "u_d of the active leg [m/s]")
+      .def_readonly("segment", &Los::segment, "active leg k (waypoint k to k+1)")
+      .def_readonly("path_azimuth_rad", &Los::path_azimuth_rad, "pi_h [rad]")
+      .def_readonly("path_elevation_rad", &Los::path_elevation_rad, "pi_v, > 0 climbing [rad]")
+      .def_readonly("along_track_m", &Los::along_track_m, "x_e [m]")
+      .def_readonly("cross_track_m", &Los::cross_track_m, "y_e, > 0 to starboard [m]")
+      .def_readonly("vertical_track_m", &Los::vertical_track_m, "z_e, > 0 below [m]")
+      .def_readonly("along_track_fraction", &Los::along_track_fraction, "p*, 1 at the leg's end plane")
+      .def_readonly("lyapunov", &Los::lyapunov, "V_e = (y_e^2 + z_e^2) / 2 [m^2]")
+      .def_readonly("lyapunov_rate", &Los::lyapunov_rate, "dV_e/dt on the same leg [m^2/s]")
+      .def_readonly("beta_hat_rad", &Los::beta_hat_rad, "ALOS horizontal crab-angle estimate [rad]")
+      .def_readonly("alpha_hat_rad", &Los::alpha_hat_rad, "ALOS vertical crab-angle estimate [rad]")
+      .def_readonly("integral_h_s", &Los::integral_h_s, "ILOS state y_int [s]")
+      .def_readonly("integral_v_s", &Los::integral_v_s, "ILOS state z_int [s]")
+      .def_readonly("switched", &Los::switched)
+      .def_readonly("finished", &Los::finished)
+      .def_readonly("track_error_exceeded", &Los::track_error_exceeded)
+      .def_readonly("progress_stalled", &Los::progress_stalled)
+      .def_property_readonly("status", [](const Los& o) { return toString(o.status); }, "auvlos::Status name");
+
+  using Out = PathFollowerOutput<double>;
+  py::class_<Out>(m, "PathFollowerOutput", "One tick of the path follower.")
+      .def_readonly("guidance", &Out::guidance)
+      .def_readonly("reference", &Out::reference)
+      .def_readonly("command", &Out::command)
+      .def_property_readonly("status", [](const Out& o) { return toString(o.status); },
+                             "ok, finished, or why the output is held");
+
+  py::class_<PyGuidance>(m, "LosGuidance", R"doc(
+3-D LOS guidance (LOS, ILOS or ALOS per axis) over a waypoint path of up to 256 waypoints,
+configured from a scenario's guidance keys; its waypoints too when it has any.)doc")
+      .def(py::init<const ScenarioHandle&>(), py::arg("scenario"))
+      .def("set_path", &PyGuidance::setPath, py::arg("waypoints_ned_m"), py::arg("speeds_mps") = py::none(),
+           "Follow a new path (n, 3) NED [m]; optional per-waypoint speeds [m/s] (<= 0: the default).")
+      .def("update", &PyGuidance::update, py::arg("pos_ned"), py::arg("dt_s"), py::kw_only(), py::arg("strict") = true,
+           "One update from the position NED [m] after dt_s [s].")
+      .def("reset", &PyGuidance::reset)
+      .def_property_readonly("segment", [](const PyGuidance& g) { return g.core().lastOutput().segment; })
+      .def_property_readonly("finished", [](const PyGuidance& g) { return g.core().lastOutput().finished; });
+
+  py::class_<PyAutopilot>(m, "Autopilot", R"doc(
+Heading (SMC or LQR), pitch/depth (SMC, depth hold) and speed control, configured from a
+scenario's control and vehicle keys: use it alone behind your own guidance.)doc")
+      .def(py::init<const ScenarioHandle&>(), py::arg("scenario"))
+      .def("update", &PyAutopilot::update, py::arg("reference"), py::arg("nav"), py::arg("dt_s"), py::kw_only(),
+           py::arg("strict") = true)
+      .def("reset", &PyAutopilot::reset);
+
+  py::class_<PyFollower>(m, "PathFollower", R"doc(
+The whole guidance-and-control tick (LosGuidance -> Autopilot) as auvsim flies it, configured
+from a scenario; close the loop around any plant with update(nav, dt_s).)doc")
+      .def(py::init<const ScenarioHandle&>(), py::arg("scenario"))
+      .def("set_path", &PyFollower::setPath, py::arg("waypoints_ned_m"), py::arg("speeds_mps") = py::none())
+      .def("update", &PyFollower::update, py::arg("nav"), py::arg("dt_s"), py::kw_only(), py::arg("strict") = true,
+           "One tick. strict=False returns a held output (non-finite input, dt <= 0) with its status "
+           "instead of raising StatusError.")
+      .def("reset", &PyFollower::reset)
+      .def_property_readonly("last_output", [](const PyFollower& f) { return f.core().lastOutput(); });
+}
+
+}  // namespace auvlos::python

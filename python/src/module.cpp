@@ -1,0 +1,31 @@
+/// @file
+/// The Python module `auvlos`: its docstring, exceptions and the two halves (simulator, core).
+#include "bindings.hpp"
+
+PYBIND11_MODULE(auvlos, m) {
+  m.doc() = R"doc(auvlos from Python: the REMUS 100 simulator and the path-following core, at C++ speed.
+
+Simulator
+  load_scenario(path, overrides)      a scenario file, validated as auvsim does
+  scenario_from_yaml(text, origin)    the same from YAML text
+  scenario_from_dict(dict, origin)    the same from a dict with the file's keys
+  run(scenario, log=True, out_dir=None) -> RunResult
+      .log: dict {CSV column: NumPy array} (LOG_COLUMNS: names, dtypes, units),
+      .summary: auvsim's summary as a dict, .status
+  run_campaign(scenario, runs=N, seed=S, threads=T, shard="K/N") -> CampaignResult
+      .kpi: dict {kpi.csv column: array}, .summary
+  Plant(scenario)                     the 6-DOF plant, stepped from Python
+Core (double precision, configured from a scenario's keys)
+  PathFollower(scenario)              LOS guidance + autopilot: update(NavState, dt_s)
+  LosGuidance(scenario), Autopilot(scenario)  the two stages on their own
+Errors
+  ScenarioError   the loader's message ("FILE:LINE: key 'k': ...")
+  StatusError     a core/plant status; .status is its name (STATUS_NAMES)
+  CampaignError   bad campaign input
+Units: SI and radians everywhere (the scenario file's *_deg keys are converted on loading);
+NED frame, z down. Runs and campaigns release the GIL. See docs/python.md.)doc";
+  m.attr("__version__") = AUVLOS_VERSION;
+  auvlos::python::makeExceptions(m);
+  auvlos::python::bindSim(m);
+  auvlos::python::bindCore(m);
+}
