@@ -1,0 +1,80 @@
+"""The log's arrays have the documented names, dtypes and units (auvlos.LOG_COLUMNS,
+docs/python.md), and hold what their units say."""
+import math
+import re
+
+import numpy as np
+import pytest
+
+import auvlos
+
+# The unit each column-name suffix stands for (the CSV's naming rule).
+SUFFIX_UNITS = {"_s": "s", "_m": "m", "_rad": "rad", "_mps": "m/s", "_radps": "rad/s", "_rpm": "rpm", "_m2": "m^2"}
+
+
+@pytest.fixture(scope="module")
+def run(three_wp_path):
+    return auvlos.run(auvlos.load_scenario(three_wp_path))
+
+
+def test_columns_are_the_csv_header_in_order(run):
+    names = [c[0] for c in auvlos.LOG_COLUMNS]
+    assert list(run.log) == names
+    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 31
+
+
+def test_dtypes_are_the_documented_ones(run):
+    for name, dtype, unit, meaning in auvlos.LOG_COLUMNS:
+        col = run.log[name]
+        assert col.ndim == 1 and col.flags.c_contiguous, name
+        if dtype == "<U":
+            assert col.dtype.kind == "U", name
+        else:
+            assert col.dtype == np.dtype(dtype), (name, col.dtype)
+        assert meaning, name
+    assert run.log["segment"].dtype == np.int32
+    assert run.log["status"].dtype.kind == "U"
+
+
+def test_units_follow_the_name_suffixes():
+    for name, dtype, unit, _ in auvlos.LOG_COLUMNS:
+        suffix = max((s for s in SUFFIX_UNITS if name.endswith(s)), key=len, default=None)
+        if suffix is None:
+            assert unit == "-", name  # segment, status, nav_health, nav_action
+        else:
+            assert unit == SUFFIX_UNITS[suffix], (name, unit)
+
+
+def test_values_are_in_their_units(run, three_wp_path):
+    log, s = run.log, auvlos.load_scenario(three_wp_path)
+    t = log["t_s"]
+    assert t[0] == 0.0 and math.isclose(t[-1], run.summary["sim_time_s"])
+    assert np.allclose(np.diff(t[:-1]), 1.0 / s.log_rate_hz)  # seconds at the log rate
+    assert np.all(np.abs(log["psi_rad"]) <= math.pi)  # radians, wrapped
+    assert np.all(np.abs(log["delta_r_rad"]) < math.radians(30))
+    assert 1.2 < np.median(log["u_mps"]) < 1.4  # the 1.3 m/s mission in m/s
+    assert 500 < np.median(log["n_rpm"]) < 1500  # propeller in rpm
+    assert np.allclose(log["V_e_m2"], 0.5 * (log["y_e_m"] ** 2 + log["z_e_m"] ** 2), rtol=1e-12, atol=1e-12)
+    assert set(np.unique(log["segment"])) == {0, 1, 2}
+    assert log["status"][-1] == "finished" and set(log["status"][:-1]) == {"ok"}
+    assert set(log["nav_health"]) == {"ok"} and set(log["nav_action"]) == {"use"}
+    end = s.waypoints_ned_m[-1]
+    assert math.hypot(log["x_m"][-1] - end[0], log["y_m"][-1] - end[1]) < 1.0
+
+
+def test_summary_has_auvsims_keys_and_types(run):
+    s = run.summary
+    assert s["status"] == run.status == "completed" and s["reached"] is True
+    for key in ("sim_time_s", "path_length_m", "cross_track_rms_m", "final_position_error_m"):
+        assert isinstance(s[key], float), key
+    for key in ("waypoints_reached", "waypoints_total", "exit_code", "nav_held_ticks"):
+        assert isinstance(s[key], int), key
+    assert run.path_ned_m.shape == (4, 3) and run.path_ned_m.dtype == np.float64
+
+
+def test_arrays_own_their_memory_after_the_run(three_wp_path):
+    log = auvlos.run(auvlos.load_scenario(three_wp_path)).log
+    x = log["x_m"]
+    del log
+    assert x[-1] > 500.0  # the buffer lives with the array
+    x[0] = 1.0  # and is writable
