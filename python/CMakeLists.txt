@@ -42,9 +42,11 @@ target_link_libraries(auvlos_python PRIVATE auvlos::sim)
 target_compile_definitions(auvlos_python PRIVATE AUVLOS_VERSION="${PROJECT_VERSION}")
 auvlos_set_warnings(auvlos_python)
 # The stub sits next to the module in the build tree too, so the tests see what users see.
-add_custom_command(TARGET auvlos_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/auvlos.pyi"
-          "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos.pyi")
+add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos.pyi"
+  COMMAND ${CMAKE_COMMAND} -E copy "${CMAKE_CURRENT_SOURCE_DIR}/auvlos.pyi" "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos.pyi"
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/auvlos.pyi" VERBATIM)
+add_custom_target(auvlos_python_stub DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos.pyi")
+add_dependencies(auvlos_python auvlos_python_stub)
 
 # Where `cmake --install` puts the module, relative to the prefix: the interpreter's own
 # layout (Debian: lib/python3.X/dist-packages, which /usr/bin/python3 searches under /usr/local).

@@ -22,17 +22,18 @@ def three_wp_path(source_dir):
     return source_dir / "scenarios" / "three_wp.yaml"
 
 
+def _app(name, variable):
+    exe = _env(variable)
+    if exe is None or not exe.is_file():
+        pytest.skip(f"{name} is not built (AUVLOS_BUILD_APPS off)")
+    return exe
+
+
 @pytest.fixture(scope="session")
 def auvsim():
-    exe = _env("AUVLOS_AUVSIM")
-    if exe is None or not exe.is_file():
-        pytest.skip("auvsim is not built (AUVLOS_BUILD_APPS off)")
-    return exe
+    return _app("auvsim", "AUVLOS_AUVSIM")
 
 
 @pytest.fixture(scope="session")
 def auvcampaign():
-    exe = _env("AUVLOS_AUVCAMPAIGN")
-    if exe is None or not exe.is_file():
-        pytest.skip("auvcampaign is not built (AUVLOS_BUILD_APPS off)")
-    return exe
+    return _app("auvcampaign", "AUVLOS_AUVCAMPAIGN")
