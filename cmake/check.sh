@@ -2,8 +2,10 @@
 # Every check auvlos has, in order; the README's test command and the body of CI.
 #
 # Usage: bash cmake/check.sh [STAGE...]      default: all stages, in this order
-#   release   release build, warnings as errors, every test
+#   release   release build, warnings as errors, every test (the Python module's pytest suites too)
 #   asan      clang build with AddressSanitizer + UndefinedBehaviorSanitizer, every test
+#             (but the Python module's: an instrumented extension would need the sanitizer
+#             runtime preloaded into the interpreter)
 #   firmware  Cortex-M cross builds and their checks
 #   static    clang-tidy and cppcheck over auvlos's own code
 #   fuzz      short runs of the fuzz targets
@@ -76,6 +78,15 @@ stage_release() {
   configure release -DAUVLOS_WERROR=ON
   build release
   run_ctest "$BUILD_ROOT/release"
+  # The Python module (python/, docs/python.md): built wherever pybind11 is installed, and its
+  # pytest suites among the tests above.
+  if compgen -G "$BUILD_ROOT/release/python/site/auvlos*.so" >/dev/null; then
+    say "python module: built; $(grep -c -E 'Test +#[0-9]+: python_.* Passed' "$BUILD_ROOT/release.ctest.log") pytest suites passed"
+  elif dpkg-query -W -f='${Status}' pybind11-dev 2>/dev/null | grep -q "install ok installed"; then
+    fail "pybind11 is installed but the Python module was not built (see $BUILD_ROOT/release.configure.log)"
+  else
+    say "python module: skipped (no pybind11: cmake/deps.sh python)"
+  fi
   # Benchmark smoke run: auvbench still builds and runs (figures are not checked).
   if [ -x "$BUILD_ROOT/release/apps/bench/auvbench" ]; then
     "$BUILD_ROOT/release/apps/bench/auvbench" --benchmark_min_time=0.01 >"$BUILD_ROOT/bench-smoke.log" 2>&1 ||

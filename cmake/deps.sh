@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages auvlos needs, only those that are missing (idempotent).
-# Usage: cmake/deps.sh GROUP...   groups: build plots test firmware all
+# Usage: cmake/deps.sh GROUP...   groups: build plots python test firmware all
 #   build     compiler, CMake, Ninja, Eigen, Boost (odeint), yaml-cpp, Catch2, Google Benchmark
 #   plots     Debian's python3 with matplotlib, for the PNG figures
+#   python    pybind11, Python headers, NumPy, pytest, matplotlib: the module `auvlos` (python/)
 #   test      clang (fuzzers, clang-tidy), cppcheck, sanitizer runtimes
 #   firmware  arm-none-eabi cross toolchain, newlib, qemu-system-arm
 set -euo pipefail
@@ -10,6 +11,7 @@ set -euo pipefail
 declare -A GROUP=(
   [build]="cmake ninja-build make g++ libeigen3-dev libboost-dev libyaml-cpp-dev catch2 libbenchmark-dev"
   [plots]="python3 python3-matplotlib python3-numpy python3-yaml"
+  [python]="pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib"
   [test]="clang clang-tidy cppcheck libclang-rt-14-dev"
   [firmware]="gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
 )
@@ -17,11 +19,11 @@ declare -A GROUP=(
 wanted=()
 for g in "$@"; do
   if [ "$g" = all ]; then
-    for k in build plots test firmware; do wanted+=(${GROUP[$k]}); done
+    for k in build plots python test firmware; do wanted+=(${GROUP[$k]}); done
   elif [ -n "${GROUP[$g]:-}" ]; then
     wanted+=(${GROUP[$g]})
   else
-    echo "deps.sh: unknown group '$g' (build plots test firmware all)" >&2
+    echo "deps.sh: unknown group '$g' (build plots python test firmware all)" >&2
     exit 2
   fi
 done

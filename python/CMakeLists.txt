@@ -4,6 +4,11 @@
 # The interpreter is AUVLOS_PYTHON (default /usr/bin/python3, where Debian's pybind11 and
 # NumPy live), not the first python3 on PATH. Without pybind11 the module is left out with a
 # note; the rest of the build does not change.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  # An instrumented extension needs the sanitizer runtime preloaded into the interpreter.
+  message(STATUS "auvlos: sanitizer build; the Python module is left out")
+  return()
+endif()
 set(AUVLOS_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
 if(NOT EXISTS "${AUVLOS_PYTHON}")
   message(STATUS "auvlos: no ${AUVLOS_PYTHON}; the Python module is left out (AUVLOS_PYTHON names another)")

@@ -2,6 +2,9 @@
 # interpreter against the module in the build tree. Where the module is not built (no
 # pybind11) or the interpreter lacks NumPy or pytest, each test reports a skip (code 77)
 # naming what is missing.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  return()  # sanitizer builds leave the module out (python/CMakeLists.txt)
+endif()
 set(AUVLOS_PYTEST_FILES
   test_run_matches_auvsim
   test_loader_messages
@@ -9,7 +12,8 @@ set(AUVLOS_PYTEST_FILES
   test_closed_loop
   test_campaign
   test_module_docs
-  test_example)
+  test_example
+  test_install)
 set(skip "")
 if(NOT TARGET auvlos_python)
   set(skip "the Python module is not built (AUVLOS_BUILD_PYTHON off, or no pybind11: cmake/deps.sh python)")
@@ -33,5 +37,5 @@ foreach(name IN LISTS AUVLOS_PYTEST_FILES)
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(python_${name} PROPERTIES
     LABELS python TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:auvlos_python>;MPLBACKEND=Agg;AUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR};AUVLOS_AUVSIM=$<$<TARGET_EXISTS:auvsim>:$<TARGET_FILE:auvsim>>;AUVLOS_AUVCAMPAIGN=$<$<TARGET_EXISTS:auvcampaign>:$<TARGET_FILE:auvcampaign>>")
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:auvlos_python>;MPLBACKEND=Agg;AUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR};AUVLOS_BUILD_DIR=${PROJECT_BINARY_DIR};AUVLOS_CMAKE=${CMAKE_COMMAND};AUVLOS_PYTHON_INSTALL_DIR=${AUVLOS_PYTHON_INSTALL_DIR};AUVLOS_AUVSIM=$<$<TARGET_EXISTS:auvsim>:$<TARGET_FILE:auvsim>>;AUVLOS_AUVCAMPAIGN=$<$<TARGET_EXISTS:auvcampaign>:$<TARGET_FILE:auvcampaign>>")
 endforeach()
