@@ -574,7 +574,8 @@ class PyPlant {
 }  // namespace
 
 void bindSim(py::module_& m) {
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11 takes translators as void(*)(std::exception_ptr): the parameter is by value.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) {
         std::rethrow_exception(p);
