@@ -432,20 +432,25 @@ PyCampaignResult campaign(const ScenarioHandle& h, std::size_t runs, std::uint64
   options.stop = &stop;
   std::exception_ptr callback_error;
   std::mutex callback_mutex;
-  if (!progress.is_none()) {
-    options.progress = [&](std::size_t done, std::size_t total) {
-      py::gil_scoped_acquire gil;
-      try {
-        progress(done, total);
-      } catch (py::error_already_set&) {
-        const std::lock_guard<std::mutex> lock(callback_mutex);
-        if (!callback_error) {
-          callback_error = std::current_exception();
-        }
-        stop = 1;
+  // After each run: Ctrl-C (seen when the run ended on the calling thread) and progress().
+  // Either raising stops the campaign: no further runs start, the exception is raised.
+  options.progress = [&](std::size_t done, std::size_t total) {
+    py::gil_scoped_acquire gil;
+    try {
+      if (PyErr_CheckSignals() != 0) {
+        throw py::error_already_set();
       }
-    };
-  }
+      if (!progress.is_none()) {
+        progress(done, total);
+      }
+    } catch (py::error_already_set&) {
+      const std::lock_guard<std::mutex> lock(callback_mutex);
+      if (!callback_error) {
+        callback_error = std::current_exception();
+      }
+      stop = 1;
+    }
+  };
   std::vector<sim::KpiRow> rows;
   {
     py::gil_scoped_release nogil;
@@ -569,6 +574,29 @@ class PyPlant {
     return io;
   }
   sim::Plant plant_;
+};
+
+/// The scenario's ocean current (mean plus seeded Gauss-Markov variation), seeded as a run is.
+class PyCurrent {
+ public:
+  explicit PyCurrent(const ScenarioHandle& h) : model_(paramsOf(h.scenario)) {}
+  py::tuple sample(double dt_s) {
+    const sim::Current c = model_.sample(dt_s);
+    return py::make_tuple(c.speed_mps, c.direction_rad);
+  }
+  py::tuple now() const {
+    const sim::Current c = model_.current();
+    return py::make_tuple(c.speed_mps, c.direction_rad);
+  }
+  void reset() { model_.reset(); }
+
+ private:
+  static sim::CurrentModelParams paramsOf(const sim::Scenario& s) {
+    sim::CurrentModelParams p = s.current;
+    p.seed = s.sim.seed;
+    return p;
+  }
+  sim::CurrentModel model_;
 };
 
 }  // namespace
@@ -719,7 +747,7 @@ shard: "K/N" or (K, N). variation: dict of CampaignVariation ranges (position_m,
 heading_rad, current_speed_min_mps, current_speed_max_mps, current_direction_rad).
 out_dir: write campaign.json, kpi.csv (and summary.json for a whole campaign) there.
 progress: called as progress(done, total) after each run; an exception from it stops the
-campaign and is raised.)doc");
+campaign (no further runs start) and is raised. Ctrl-C does the same.)doc");
 
   py::class_<PyPlant>(m, "Plant", R"doc(
 The REMUS 100 6-DOF plant of the simulator (RK4 or dopri5 at the scenario's choice), for closing
@@ -750,6 +778,16 @@ StatusError (.status e.g. 'pitch_singular'); the state is then unchanged.)doc")
             return toArray(Vec3<double>(x.rudder_rad, x.stern_plane_rad, x.rpm));
           }, "actuator states [delta_r rad, delta_s rad, n rpm]")
       .def_property_readonly("time_s", [](const PyPlant& p) { return p.plant().time_s(); });
+
+  py::class_<PyCurrent>(m, "Current", R"doc(
+The scenario's ocean current: its mean speed and direction with the seeded Gauss-Markov
+variation of the current.variation.* keys, seeded with sim.seed as a run is. A run samples it once per
+step, before the plant step: Plant.step(..., *current.sample(dt_s)).)doc")
+      .def(py::init<const ScenarioHandle&>(), py::arg("scenario"))
+      .def("sample", &PyCurrent::sample, py::arg("dt_s"),
+           "Advance dt_s [s]; the new (speed [m/s], direction it flows toward, NED [rad]).")
+      .def_property_readonly("now", &PyCurrent::now, "the current now (speed [m/s], direction [rad])")
+      .def("reset", &PyCurrent::reset, "back to the mean and the seed's first draw");
 }
 
 }  // namespace auvlos::python

@@ -8,7 +8,7 @@ import pytest
 import auvlos
 
 
-def fly(scenario, follower, plant, every=1):
+def fly(scenario, follower, plant, every=1, current=None):
     dt, k, rows = scenario.dt_s, 0, []
     while True:
         nav = auvlos.NavState.from_plant(plant.eta, plant.nu)
@@ -18,7 +18,7 @@ def fly(scenario, follower, plant, every=1):
         if out.guidance.finished or k * dt >= scenario.t_max_s:
             return out, np.array(rows)
         c = out.command
-        plant.step(c.rudder_rad, c.stern_plane_rad, c.rpm, dt)
+        plant.step(c.rudder_rad, c.stern_plane_rad, c.rpm, dt, *(current.sample(dt) if current else (0.0, 0.0)))
         k += 1
 
 
@@ -37,13 +37,26 @@ def test_the_python_loop_flies_three_wp_to_completion(three_wp):
     assert np.max(np.abs(rows[rows[:, 0] > 60, 8])) < 15.0  # cross-track after the first turn [m]
 
 
-def test_the_python_loop_is_auvsims_loop_bit_for_bit(three_wp):
-    log = auvlos.run(three_wp).log
-    every = round(1.0 / (three_wp.log_rate_hz * three_wp.dt_s))
-    _, rows = fly(three_wp, auvlos.PathFollower(three_wp), auvlos.Plant(three_wp), every)
+@pytest.mark.parametrize("name", ["three_wp", "cross_current_alos"])
+def test_the_python_loop_is_auvsims_loop_bit_for_bit(name, source_dir):
+    s = auvlos.load_scenario(source_dir / "scenarios" / f"{name}.yaml")
+    log = auvlos.run(s).log
+    every = round(1.0 / (s.log_rate_hz * s.dt_s))
+    _, rows = fly(s, auvlos.PathFollower(s), auvlos.Plant(s), every, auvlos.Current(s))
     assert len(rows) == len(log["t_s"])
     for c, name in enumerate(["t_s", "x_m", "y_m", "z_m", "phi_rad", "theta_rad", "psi_rad", "delta_r_cmd_rad", "y_e_m"]):
         assert np.array_equal(rows[:, c], log[name]), name
+
+
+def test_the_current_is_the_scenarios(source_dir):
+    s = auvlos.load_scenario(source_dir / "scenarios" / "cross_current_alos.yaml")
+    assert auvlos.Current(s).now == pytest.approx((0.4, math.pi / 2))
+    varied = auvlos.scenario_from_dict({"waypoints": [[0, 0, 5], [100, 0, 5]],
+                                        "current": {"speed_mps": 0.3, "variation": {"speed_stddev_mps": 0.1}}})
+    a, b = auvlos.Current(varied), auvlos.Current(varied)
+    draws = [a.sample(1.0) for _ in range(50)]
+    assert draws == [b.sample(1.0) for _ in range(50)]  # seeded
+    assert len({d[0] for d in draws}) == 50 and all(d[0] >= 0 for d in draws)
 
 
 def test_one_stage_replaced_in_python(three_wp):
