@@ -60,11 +60,11 @@ YAML::Node toYaml(py::handle value, const std::string& key) {
   if (value.is_none()) {
     return YAML::Node(YAML::NodeType::Null);
   }
-  if (PyBool_Check(value.ptr()) || py::isinstance(value, py::module_::import("numpy").attr("bool_"))) {
+  if (PyBool_Check(value.ptr())) {
     return YAML::Node(value.cast<bool>() ? "true" : "false");
   }
   if (PyLong_Check(value.ptr())) {
-    return YAML::Node(py::str(value).cast<std::string>());
+    return YAML::Node(py::str(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>());
   }
   if (PyFloat_Check(value.ptr())) {
     const double v = value.cast<double>();
@@ -74,7 +74,7 @@ YAML::Node toYaml(py::handle value, const std::string& key) {
     if (std::isinf(v)) {
       return YAML::Node(v > 0 ? ".inf" : "-.inf");
     }
-    return YAML::Node(py::repr(value).cast<std::string>());  // shortest text that round-trips
+    return YAML::Node(py::repr(py::float_(v)).cast<std::string>());  // shortest text that round-trips
   }
   if (PyUnicode_Check(value.ptr())) {
     return YAML::Node(value.cast<std::string>());
@@ -91,9 +91,6 @@ YAML::Node toYaml(py::handle value, const std::string& key) {
     }
     return map;
   }
-  if (py::isinstance<py::array>(value)) {
-    return toYaml(value.attr("tolist")(), key);
-  }
   if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
     YAML::Node seq(YAML::NodeType::Sequence);
     std::size_t i = 0;
@@ -102,11 +99,8 @@ YAML::Node toYaml(py::handle value, const std::string& key) {
     }
     return seq;
   }
-  if (py::hasattr(value, "__index__")) {  // NumPy integers
-    return toYaml(py::int_(py::reinterpret_borrow<py::object>(value)), key);
-  }
-  if (py::hasattr(value, "__float__")) {  // NumPy floats other than float64
-    return toYaml(py::float_(py::reinterpret_borrow<py::object>(value)), key);
+  if (py::hasattr(value, "tolist")) {  // NumPy arrays (nested lists) and scalars (int, float, bool)
+    return toYaml(value.attr("tolist")(), key);
   }
   throw py::type_error(where + ": " + py::repr(py::type::handle_of(value)).cast<std::string>() +
                        " has no scenario form (use dict, list, str, int, float, bool or None)");

@@ -111,7 +111,12 @@ def test_values_without_a_scenario_form_are_type_errors():
 def test_numpy_values_are_taken_as_numbers():
     np = pytest.importorskip("numpy")
     d = dict(BASE, waypoints=np.array([[0, 0, 5], [200, 0, 5], [350, 150, 15]], dtype=np.float32))
-    d["guidance"] = {"law": "los", "lookahead_m": np.int64(15)}
+    d["guidance"] = {"law": "los", "lookahead_m": np.int64(15), "lookahead_vertical_m": np.float64(1.3)}
+    d["outputs"] = {"plots": np.bool_(False)}
     s = auvlos.scenario_from_dict(d)
     assert s.waypoints_ned_m.shape == (3, 3)
     assert s.waypoints_ned_m[2, 1] == 150.0
+    same = auvlos.scenario_from_dict(dict(BASE, guidance={"law": "los", "lookahead_m": 15, "lookahead_vertical_m": 1.3}))
+    assert auvlos.run(s, log=False).summary["path_length_m"] == auvlos.run(same, log=False).summary["path_length_m"]
+    msg = message(auvlos.scenario_from_dict, dict(BASE, sim={"dt_s": np.float32(-0.5)}))
+    assert msg == "<dict>: key 'sim.dt_s': must be (0, 1] (got -0.5)"
