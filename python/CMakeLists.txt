@@ -40,6 +40,7 @@ pybind11_add_module(auvlos_python MODULE NO_EXTRAS
   src/module.cpp
   src/convert.cpp
   src/sim_bindings.cpp
+  src/plant_bindings.cpp
   src/core_bindings.cpp)
 set_target_properties(auvlos_python PROPERTIES OUTPUT_NAME auvlos
                                                LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/site")

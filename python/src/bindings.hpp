@@ -18,6 +18,11 @@ namespace YAML {
 class Node;
 }
 
+namespace auvlos::sim {
+struct PlantState;
+struct Scenario;
+}  // namespace auvlos::sim
+
 namespace auvlos::python {
 
 namespace py = pybind11;
@@ -60,7 +65,15 @@ py::array_t<double> toArray(const Vec3<double>& v);
 /// A 3-vector from any sequence of three numbers. @throws ValueError naming `what`
 Vec3<double> toVec3(py::handle value, const char* what);
 
+/// A float64 array of shape (6,), and a 6-vector from six numbers (ValueError naming `what`).
+py::array_t<double> vec6(const Vec6<double>& v);
+Vec6<double> toVec6(py::handle value, const char* what);
+
+/// The plant state a run starts from: initial position, pitch, heading and surge.
+sim::PlantState initialStateOf(const sim::Scenario& s);
+
 void bindSim(py::module_& m);
+void bindPlant(py::module_& m);
 void bindCore(py::module_& m);
 
 }  // namespace auvlos::python

@@ -7,6 +7,8 @@
 
 #include "bindings.hpp"
 
+#include "auvlos/sim/scenario/scenario.hpp"
+
 namespace auvlos::python {
 
 Exceptions& exceptions() {
@@ -168,5 +170,36 @@ Vec3<double> toVec3(py::handle value, const char* what) {
   }
   return Vec3<double>(a.at(0), a.at(1), a.at(2));
 }
+
+sim::PlantState initialStateOf(const sim::Scenario& s) {
+  sim::PlantState x;
+  x.eta.head<3>() = s.initial.pos_ned_m;
+  x.eta[4] = s.initial.pitch_rad;
+  x.eta[5] = s.initial.heading_rad;
+  x.nu[0] = s.initial.speed_mps;
+  return x;
+}
+
+py::array_t<double> vec6(const Vec6<double>& v) {
+  py::array_t<double> out(6);
+  auto w = out.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < 6; ++i) {
+    w(i) = v[static_cast<Eigen::Index>(i)];
+  }
+  return out;
+}
+
+Vec6<double> toVec6(py::handle value, const char* what) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!a || a.ndim() != 1 || a.shape(0) != 6) {
+    throw py::value_error(std::string(what) + ": must be 6 numbers");
+  }
+  Vec6<double> v;
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    v[i] = a.at(static_cast<py::ssize_t>(i));
+  }
+  return v;
+}
+
 
 }  // namespace auvlos::python

@@ -27,5 +27,6 @@ NED frame, z down. Runs and campaigns release the GIL. See docs/python.md.)doc";
   m.attr("__version__") = AUVLOS_VERSION;
   auvlos::python::makeExceptions(m);
   auvlos::python::bindSim(m);
+  auvlos::python::bindPlant(m);
   auvlos::python::bindCore(m);
 }
