@@ -60,14 +60,31 @@ py::array_t<V> adopt(std::vector<V>&& values) {
 /// A NumPy unicode array ('<U w') from row codes into a table of names (no Python object per row).
 py::array namesArray(const std::vector<unsigned char>& codes, const std::vector<std::string>& names);
 
-/// A float64 array of shape (3,).
-py::array_t<double> toArray(const Vec3<double>& v);
-/// A 3-vector from any sequence of three numbers. @throws ValueError naming `what`
-Vec3<double> toVec3(py::handle value, const char* what);
+/// A float64 array of shape (K,) from a fixed-size vector.
+template <int K>
+py::array_t<double> toArray(const Eigen::Matrix<double, K, 1>& v) {
+  py::array_t<double> out(K);
+  auto w = out.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < K; ++i) {
+    w(i) = v[static_cast<Eigen::Index>(i)];
+  }
+  return out;
+}
 
-/// A float64 array of shape (6,), and a 6-vector from six numbers (ValueError naming `what`).
-py::array_t<double> vec6(const Vec6<double>& v);
-Vec6<double> toVec6(py::handle value, const char* what);
+/// A fixed-size vector from any sequence of K numbers. @throws ValueError naming `what`
+template <int K>
+Eigen::Matrix<double, K, 1> toVector(py::handle value, const char* what) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  if (!a || a.ndim() != 1 || a.shape(0) != K) {
+    throw py::value_error(std::string(what) + ": must be " + std::to_string(K) + " numbers");
+  }
+  Eigen::Matrix<double, K, 1> v;
+  for (py::ssize_t i = 0; i < K; ++i) {
+    v[static_cast<Eigen::Index>(i)] = a.at(i);
+  }
+  return v;
+}
+inline Vec3<double> toVec3(py::handle value, const char* what) { return toVector<3>(value, what); }
 
 /// The plant state a run starts from: initial position, pitch, heading and surge.
 sim::PlantState initialStateOf(const sim::Scenario& s);

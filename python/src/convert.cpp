@@ -154,23 +154,6 @@ py::array namesArray(const std::vector<unsigned char>& codes, const std::vector<
   return out;
 }
 
-py::array_t<double> toArray(const Vec3<double>& v) {
-  py::array_t<double> out(3);
-  auto w = out.mutable_unchecked<1>();
-  for (py::ssize_t i = 0; i < 3; ++i) {
-    w(i) = v[static_cast<Eigen::Index>(i)];
-  }
-  return out;
-}
-
-Vec3<double> toVec3(py::handle value, const char* what) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!a || a.ndim() != 1 || a.shape(0) != 3) {
-    throw py::value_error(std::string(what) + ": must be 3 numbers [x, y, z]");
-  }
-  return Vec3<double>(a.at(0), a.at(1), a.at(2));
-}
-
 sim::PlantState initialStateOf(const sim::Scenario& s) {
   sim::PlantState x;
   x.eta.head<3>() = s.initial.pos_ned_m;
@@ -179,27 +162,5 @@ sim::PlantState initialStateOf(const sim::Scenario& s) {
   x.nu[0] = s.initial.speed_mps;
   return x;
 }
-
-py::array_t<double> vec6(const Vec6<double>& v) {
-  py::array_t<double> out(6);
-  auto w = out.mutable_unchecked<1>();
-  for (py::ssize_t i = 0; i < 6; ++i) {
-    w(i) = v[static_cast<Eigen::Index>(i)];
-  }
-  return out;
-}
-
-Vec6<double> toVec6(py::handle value, const char* what) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
-  if (!a || a.ndim() != 1 || a.shape(0) != 6) {
-    throw py::value_error(std::string(what) + ": must be 6 numbers");
-  }
-  Vec6<double> v;
-  for (Eigen::Index i = 0; i < 6; ++i) {
-    v[i] = a.at(static_cast<py::ssize_t>(i));
-  }
-  return v;
-}
-
 
 }  // namespace auvlos::python

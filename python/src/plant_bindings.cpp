@@ -86,17 +86,17 @@ StatusError (.status e.g. 'pitch_singular'); the state is then unchanged.)doc")
       .def("set_state", [](PyPlant& p, const py::object& eta, const py::object& nu, double rudder_rad,
                            double stern_plane_rad, double rpm) {
              sim::PlantState x;
-             x.eta = toVec6(eta, "eta");
-             x.nu = toVec6(nu, "nu");
+             x.eta = toVector<6>(eta, "eta");
+             x.nu = toVector<6>(nu, "nu");
              x.rudder_rad = rudder_rad;
              x.stern_plane_rad = stern_plane_rad;
              x.rpm = rpm;
              p.setState(x);
            }, py::arg("eta"), py::arg("nu"), py::arg("rudder_rad") = 0.0, py::arg("stern_plane_rad") = 0.0,
            py::arg("rpm") = 0.0)
-      .def_property_readonly("eta", [](const PyPlant& p) { return vec6(p.plant().state().eta); },
+      .def_property_readonly("eta", [](const PyPlant& p) { return toArray<6>(p.plant().state().eta); },
                              "[x, y, z] NED [m], [phi, theta, psi] [rad]")
-      .def_property_readonly("nu", [](const PyPlant& p) { return vec6(p.plant().state().nu); },
+      .def_property_readonly("nu", [](const PyPlant& p) { return toArray<6>(p.plant().state().nu); },
                              "[u, v, w] [m/s], [p, q, r] [rad/s], body")
       .def_property_readonly("actuators", [](const PyPlant& p) {
             const auto& x = p.plant().state();

@@ -553,8 +553,8 @@ keys are converted by the loader).)doc")
       .def_property_readonly("initial_state", [](const ScenarioHandle& h) {
             const sim::PlantState x = initialStateOf(h.scenario);
             py::dict d;
-            d["eta"] = vec6(x.eta);
-            d["nu"] = vec6(x.nu);
+            d["eta"] = toArray<6>(x.eta);
+            d["nu"] = toArray<6>(x.nu);
             return d;
           }, "start state of the plant: eta [x, y, z m, phi, theta, psi rad], nu [u, v, w m/s, p, q, r rad/s]")
       .def_property_readonly("current_mps_rad", [](const ScenarioHandle& h) {
