@@ -13,7 +13,8 @@ set(AUVLOS_PYTEST_FILES
   test_campaign
   test_module_docs
   test_example
-  test_install)
+  test_install
+  test_runs_release_the_gil)
 set(skip "")
 if(NOT TARGET auvlos_python)
   set(skip "the Python module is not built (AUVLOS_BUILD_PYTHON off, or no pybind11: cmake/deps.sh python)")
