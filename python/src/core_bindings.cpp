@@ -228,7 +228,12 @@ north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
       .def_readonly("finished", &Los::finished)
       .def_readonly("track_error_exceeded", &Los::track_error_exceeded)
       .def_readonly("progress_stalled", &Los::progress_stalled)
-      .def_property_readonly("status", [](const Los& o) { return toString(o.status); }, "auvlos::Status name");
+      .def_property_readonly("status", [](const Los& o) { return toString(o.status); }, "auvlos::Status name")
+      .def("__repr__", [](const Los& o) {
+        return "<auvlos.LosOutput " + std::string(toString(o.status)) + " segment=" + std::to_string(o.segment) +
+               " psi_d=" + py::repr(py::float_(o.heading_rad)).cast<std::string>() +
+               " rad y_e=" + py::repr(py::float_(o.cross_track_m)).cast<std::string>() + " m>";
+      });
 
   using Out = PathFollowerOutput<double>;
   py::class_<Out>(m, "PathFollowerOutput", "One tick of the path follower.")
@@ -236,7 +241,13 @@ north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
       .def_readonly("reference", &Out::reference)
       .def_readonly("command", &Out::command)
       .def_property_readonly("status", [](const Out& o) { return toString(o.status); },
-                             "ok, finished, or why the output is held");
+                             "ok, finished, or why the output is held")
+      .def("__repr__", [](const Out& o) {
+        const auto num = [](double v) { return py::repr(py::float_(v)).cast<std::string>(); };
+        return "<auvlos.PathFollowerOutput " + std::string(toString(o.status)) + " segment=" +
+               std::to_string(o.guidance.segment) + " rudder=" + num(o.command.rudder_rad) + " rad stern_plane=" +
+               num(o.command.stern_plane_rad) + " rad rpm=" + num(o.command.rpm) + ">";
+      });
 
   py::class_<PyGuidance>(m, "LosGuidance", R"doc(
 3-D LOS guidance (LOS, ILOS or ALOS per axis) over a waypoint path of up to 256 waypoints,

@@ -14,7 +14,7 @@ Simulator
       .summary: auvsim's summary as a dict, .status
   run_campaign(scenario, runs=N, seed=S, threads=T, shard="K/N") -> CampaignResult
       .kpi: dict {kpi.csv column: array}, .summary
-  Plant(scenario)                     the 6-DOF plant, stepped from Python
+  Plant(scenario), Current(scenario)  the 6-DOF plant and the scenario's current, stepped from Python
 Core (double precision, configured from a scenario's keys)
   PathFollower(scenario)              LOS guidance + autopilot: update(NavState, dt_s)
   LosGuidance(scenario), Autopilot(scenario)  the two stages on their own
