@@ -59,3 +59,12 @@ def test_help_names_the_entry_points_and_the_units():
                  "LOG_COLUMNS", "radians", "NED", "GIL"):
         assert word in text, word
     assert "dict {CSV column" in auvlos.RunResult.log.__doc__
+
+
+def test_scenario_keys_are_auvsims_table(auvsim):
+    import subprocess
+
+    table = subprocess.run([str(auvsim), "--print-keys"], capture_output=True, text=True, check=True).stdout
+    keys_in_table = [line.split("`")[1] for line in table.splitlines() if line.startswith("| `")]
+    assert [k["key"] for k in auvlos.scenario_keys()] == keys_in_table
+    assert all(set(k) == {"key", "type", "unit", "default", "range", "meaning"} for k in auvlos.scenario_keys())
