@@ -43,7 +43,7 @@ def per_call(fn, n=200_000):
 
 
 def fly_in_python(s):
-    plant, follower, dt = auvlos.Plant(s), auvlos.PathFollower(s), s.dt_s
+    plant, follower, dt = auvlos.Plant(s), auvlos.Mission(s), s.dt_s
     ticks = 0
     while True:
         out = follower.update(auvlos.NavState.from_plant(plant.eta, plant.nu), dt)
@@ -66,13 +66,13 @@ def main():
     inner = min(auvlos.run(s, log=False).summary["wall_time_s"] for _ in range(20))
     rows.append(("  of which the C++ loop (summary wall_time_s, best)", inner))
     ticks = fly_in_python(s)
-    rows.append((f"Python loop: PathFollower + Plant, {ticks} ticks", best_cpu(lambda: fly_in_python(s), 5)))
+    rows.append((f"Python loop: Mission + Plant, {ticks} ticks", best_cpu(lambda: fly_in_python(s), 5)))
     for label, seconds in rows:
         print(f"{label:58} {seconds * 1e3:8.1f} ms")
-    f = auvlos.PathFollower(s)
+    f = auvlos.Mission(s)
     nav = auvlos.NavState(pos_ned=[0, 0, 5], surge_mps=1.3)
     p = auvlos.Plant(s)
-    for label, fn in (("PathFollower.update(nav, dt)", lambda: f.update(nav, 0.02)),
+    for label, fn in (("Mission.update(nav, dt)", lambda: f.update(nav, 0.02)),
                       ("Plant.step(rudder, stern, rpm, dt)", lambda: p.step(0.0, 0.0, 800.0, 0.02)),
                       ("NavState.from_plant(plant.eta, plant.nu)", lambda: auvlos.NavState.from_plant(p.eta, p.nu))):
         print(f"{label:58} {per_call(fn) * 1e9:8.0f} ns/call")

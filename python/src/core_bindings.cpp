@@ -1,15 +1,16 @@
 /// @file
-/// The core tick step by step from Python: LOS guidance, the autopilot, and the path follower
-/// that chains them, in double precision, configured from a scenario's keys (the mapping
-/// auvsim uses, include/auvlos/sim/scenario/core_params.hpp) so that Python and auvsim fly
-/// the same parameters. A refused setter raises StatusError; an update that holds its output
+/// The core tick step by step from Python: the Mission (navigation check, LOS guidance or a
+/// line/orbit field, autopilot) and its LOS guidance and autopilot stages on their own, in
+/// double precision, configured from a scenario (its `mission` parameters and path, set up by
+/// include/auvlos/sim/scenario/mission_setup.hpp as auvsim sets them up) so that Python and
+/// auvsim fly the same tick. A refused setter raises StatusError; an update that holds its output
 /// (non-finite input, dt <= 0) raises too unless strict=False, when the held output comes back
 /// with its status.
 #include <memory>
 #include <string>
 
-#include "auvlos/autopilot/path_follower.hpp"
-#include "auvlos/sim/scenario/core_params.hpp"
+#include "auvlos/mission/mission.hpp"
+#include "auvlos/sim/scenario/mission_setup.hpp"
 #include "bindings.hpp"
 #include "scenario_handle.hpp"
 
@@ -19,7 +20,7 @@ namespace {
 
 constexpr std::size_t kN = sim::kSimMaxWaypoints;
 using Guidance = LosGuidance<double, kN>;
-using Follower = PathFollower<double, kN>;
+using Tick = sim::SimMission;
 using Path = WaypointPath<double, kN>;
 
 void require(Status s, const char* where) {
@@ -62,7 +63,7 @@ void checkOutput(Status s, bool strict, const char* where) {
 class PyGuidance {
  public:
   explicit PyGuidance(const ScenarioHandle& h) : los_(std::make_unique<Guidance>()) {
-    require(los_->setParams(sim::losParams(h.scenario)), "LosGuidance.set_params");
+    require(los_->setParams(h.scenario.mission.guidance), "LosGuidance.set_params");
     if (!h.scenario.waypoints.empty()) {
       require(los_->setPath(sim::waypointPath(h.scenario)), "LosGuidance.set_path");
     }
@@ -71,7 +72,7 @@ class PyGuidance {
     require(los_->setPath(pathOf(waypoints, speeds)), "LosGuidance.set_path");
   }
   LosOutput<double> update(const py::object& pos, double dt_s, bool strict) {
-    const LosOutput<double> o = los_->update(toVec3(pos, "pos_ned"), dt_s);
+    LosOutput<double> o = los_->update(toVec3(pos, "pos_ned"), dt_s);
     checkOutput(o.status, strict, "LosGuidance.update");
     return o;
   }
@@ -85,11 +86,11 @@ class PyGuidance {
 class PyAutopilot {
  public:
   explicit PyAutopilot(const ScenarioHandle& h) {
-    require(ap_.setParams(sim::autopilotParams(h.scenario)), "Autopilot.set_params");
+    require(ap_.setParams(h.scenario.mission.control), "Autopilot.set_params");
   }
   ActuatorCommand<double> update(const AttitudeReference<double>& ref, const NavState<double>& nav, double dt_s,
                                  bool strict) {
-    const ActuatorCommand<double> c = ap_.update(ref, nav, dt_s);
+    ActuatorCommand<double> c = ap_.update(ref, nav, dt_s);
     checkOutput(c.status, strict, "Autopilot.update");
     return c;
   }
@@ -99,31 +100,60 @@ class PyAutopilot {
   Autopilot<double> ap_{};
 };
 
-class PyFollower {
+Replan replanOf(bool keep_control) { return keep_control ? Replan::kKeepControl : Replan::kResetControl; }
+
+class PyMission {
  public:
-  explicit PyFollower(const ScenarioHandle& h) : f_(std::make_unique<Follower>()) {
-    PathFollowerParams<double> p;
-    p.guidance = sim::losParams(h.scenario);
-    p.control = sim::autopilotParams(h.scenario);
-    require(f_->setParams(p), "PathFollower.set_params");
-    if (!h.scenario.waypoints.empty()) {
-      require(f_->setPath(sim::waypointPath(h.scenario)), "PathFollower.set_path");
+  /// The scenario's parameters, and its waypoints or line/orbit field (a planner scenario's
+  /// path is planned by run(): give it with set_path).
+  explicit PyMission(const ScenarioHandle& h) : m_(std::make_unique<Tick>()) {
+    const sim::Scenario& s = h.scenario;
+    if (s.path_source == sim::PathSource::kPlanner) {
+      require(m_->setParams(s.mission), "Mission.set_params");
+      return;
+    }
+    const auto refused = sim::setUpMission(s, s.path_source == sim::PathSource::kWaypoints ? sim::waypointPath(s)
+                                                                                          : sim::SimPath{},
+                                           *m_);
+    if (refused) {
+      throw py::value_error(refused->key + ": " + refused->what);
     }
   }
-  void setPath(const py::object& waypoints, const py::object& speeds) {
-    require(f_->setPath(pathOf(waypoints, speeds)), "PathFollower.set_path");
+  void setParams(const ScenarioHandle& h) { require(m_->setParams(h.scenario.mission), "Mission.set_params"); }
+  void setPath(const py::object& waypoints, const py::object& speeds, bool keep_control) {
+    require(m_->setPath(pathOf(waypoints, speeds), replanOf(keep_control)), "Mission.set_path");
   }
-  PathFollowerOutput<double> update(const NavState<double>& nav, double dt_s, bool strict) {
-    const PathFollowerOutput<double> o = f_->update(nav, dt_s);
-    checkOutput(o.status, strict, "PathFollower.update");
+  void setLine(const py::object& origin, double course_rad, double length_m, bool keep_control) {
+    require(m_->setLine(toVec3(origin, "origin_ned"), course_rad, length_m, replanOf(keep_control)),
+            "Mission.set_line");
+  }
+  void setOrbit(const py::object& centre, double radius_m, bool clockwise, double length_m, bool keep_control) {
+    require(m_->setOrbit(toVec3(centre, "centre_ned"), radius_m,
+                         clockwise ? OrbitDirection::kClockwise : OrbitDirection::kCounterClockwise, length_m,
+                         replanOf(keep_control)),
+            "Mission.set_orbit");
+  }
+  MissionOutput<double> update(const NavState<double>& nav, double dt_s, bool strict) {
+    MissionOutput<double> o = m_->update(nav, dt_s);
+    checkOutput(o.status, strict, "Mission.update");
     return o;
   }
-  void reset() { f_->reset(); }
-  const Follower& core() const { return *f_; }
+  void reset() { m_->reset(); }
+  const Tick& core() const { return *m_; }
 
  private:
-  std::unique_ptr<Follower> f_;  // large (the path): on the heap
+  std::unique_ptr<Tick> m_;  // large (the path): on the heap
 };
+
+const char* sourceName(PathSourceKind k) {
+  switch (k) {
+    case PathSourceKind::kNone: return "none";
+    case PathSourceKind::kWaypoints: return "waypoints";
+    case PathSourceKind::kLineField: return "line_field";
+    case PathSourceKind::kOrbitField: return "orbit_field";
+  }
+  return "unknown";
+}
 
 template <class C, class M>
 void vecProperty(C& cls, const char* name, M member, const char* doc) {
@@ -143,21 +173,23 @@ void bindCore(py::module_& m) {
 
   py::class_<NavState<double>> nav(m, "NavState", R"doc(
 The navigation state one tick needs: position NED [m], attitude [rad] (theta > 0 nose up, psi 0
-north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
+north, clockwise from above), surge and sway over ground [m/s], pitch and yaw rates [rad/s].)doc");
   nav.def(py::init([](const py::object& pos_ned, double roll_rad, double pitch_rad, double heading_rad,
-                      double surge_mps, double pitch_rate_radps, double yaw_rate_radps) {
+                      double surge_mps, double sway_mps, double pitch_rate_radps, double yaw_rate_radps) {
              NavState<double> n;
              n.pos_ned = toVec3(pos_ned, "pos_ned");
              n.roll_rad = roll_rad;
              n.pitch_rad = pitch_rad;
              n.heading_rad = heading_rad;
              n.surge_mps = surge_mps;
+             n.sway_mps = sway_mps;
              n.pitch_rate_radps = pitch_rate_radps;
              n.yaw_rate_radps = yaw_rate_radps;
              return n;
            }),
            py::arg("pos_ned") = py::make_tuple(0.0, 0.0, 0.0), py::arg("roll_rad") = 0.0, py::arg("pitch_rad") = 0.0,
-           py::arg("heading_rad") = 0.0, py::arg("surge_mps") = 0.0, py::arg("pitch_rate_radps") = 0.0,
+           py::arg("heading_rad") = 0.0, py::arg("surge_mps") = 0.0, py::arg("sway_mps") = 0.0,
+           py::arg("pitch_rate_radps") = 0.0,
            py::arg("yaw_rate_radps") = 0.0)
       .def_static("from_plant", [](const py::object& eta, const py::object& nu) {
             const auto e = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(eta);
@@ -171,6 +203,7 @@ north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
             n.pitch_rad = e.at(4);
             n.heading_rad = e.at(5);
             n.surge_mps = v.at(0);
+            n.sway_mps = v.at(1);
             n.pitch_rate_radps = v.at(4);
             n.yaw_rate_radps = v.at(5);
             return n;
@@ -180,6 +213,7 @@ north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
       .def_readwrite("pitch_rad", &NavState<double>::pitch_rad)
       .def_readwrite("heading_rad", &NavState<double>::heading_rad)
       .def_readwrite("surge_mps", &NavState<double>::surge_mps)
+      .def_readwrite("sway_mps", &NavState<double>::sway_mps, "v, > 0 to starboard [m/s]")
       .def_readwrite("pitch_rate_radps", &NavState<double>::pitch_rate_radps)
       .def_readwrite("yaw_rate_radps", &NavState<double>::yaw_rate_radps);
   vecProperty(nav, "pos_ned", &NavState<double>::pos_ned, "position NED [m], shape (3,)");
@@ -235,16 +269,29 @@ north, clockwise from above), surge [m/s], pitch and yaw rates [rad/s].)doc");
                " rad y_e=" + py::repr(py::float_(o.cross_track_m)).cast<std::string>() + " m>";
       });
 
-  using Out = PathFollowerOutput<double>;
-  py::class_<Out>(m, "PathFollowerOutput", "One tick of the path follower.")
-      .def_readonly("guidance", &Out::guidance)
+  using Check = NavCheck<double>;
+  py::class_<Check>(m, "NavCheck", "What the navigation-health check found in a sample and what the tick did with it.")
+      .def_property_readonly("health", [](const Check& c) { return toString(c.health); },
+                             "ok, non_finite, stale, jump or jump_accepted")
+      .def_property_readonly("action", [](const Check& c) { return toString(c.action); }, "use, dead_reckon or hold")
+      .def_readonly("nav", &Check::nav, "the state fed to the tick (the last good one on hold)")
+      .def_readonly("fix_age_s", &Check::fix_age_s, "time since the last accepted new fix [s]")
+      .def_property_readonly("status", [](const Check& c) { return toString(c.status); });
+
+  using Out = MissionOutput<double>;
+  py::class_<Out>(m, "MissionOutput", "One tick of the Mission.")
+      .def_readonly("navigation", &Out::navigation)
+      .def_property_readonly("source", [](const Out& o) { return sourceName(o.source); },
+                             "path source of the tick: waypoints, line_field, orbit_field or none")
+      .def_readonly("guidance", &Out::guidance,
+                    "the path stage; for a field: segment 0, along_track_m the distance flown")
       .def_readonly("reference", &Out::reference)
       .def_readonly("command", &Out::command)
       .def_property_readonly("status", [](const Out& o) { return toString(o.status); },
                              "ok, finished, or why the output is held")
       .def("__repr__", [](const Out& o) {
         const auto num = [](double v) { return py::repr(py::float_(v)).cast<std::string>(); };
-        return "<auvlos.PathFollowerOutput " + std::string(toString(o.status)) + " segment=" +
+        return "<auvlos.MissionOutput " + std::string(toString(o.status)) + " segment=" +
                std::to_string(o.guidance.segment) + " rudder=" + num(o.command.rudder_rad) + " rad stern_plane=" +
                num(o.command.stern_plane_rad) + " rad rpm=" + num(o.command.rpm) + ">";
       });
@@ -269,16 +316,32 @@ scenario's control and vehicle keys: use it alone behind your own guidance.)doc"
            py::arg("strict") = true)
       .def("reset", &PyAutopilot::reset);
 
-  py::class_<PyFollower>(m, "PathFollower", R"doc(
-The whole guidance-and-control tick (LosGuidance -> Autopilot) as auvsim flies it, configured
-from a scenario; close the loop around any plant with update(nav, dt_s).)doc")
+  py::class_<PyMission>(m, "Mission", R"doc(
+The whole guidance-and-control tick, auvlos::Mission: navigation-health check -> LOS guidance
+over waypoints (or a line/orbit vector field) -> autopilot -> actuator commands. Configured
+and started from a scenario as auvsim starts it (its parameters are the scenario's mission
+keys: guidance.*, control.*, navigation.monitor.*, path_field.*); close the loop around any
+plant with update(nav, dt_s). Waypoint capacity 256.)doc")
       .def(py::init<const ScenarioHandle&>(), py::arg("scenario"))
-      .def("set_path", &PyFollower::setPath, py::arg("waypoints_ned_m"), py::arg("speeds_mps") = py::none())
-      .def("update", &PyFollower::update, py::arg("nav"), py::arg("dt_s"), py::kw_only(), py::arg("strict") = true,
-           "One tick. strict=False returns a held output (non-finite input, dt <= 0) with its status "
-           "instead of raising StatusError.")
-      .def("reset", &PyFollower::reset)
-      .def_property_readonly("last_output", [](const PyFollower& f) { return f.core().lastOutput(); });
+      .def("set_params", &PyMission::setParams, py::arg("scenario"),
+           "Retune with another scenario's parameters (states kept where the structure is unchanged).")
+      .def("set_path", &PyMission::setPath, py::arg("waypoints_ned_m"), py::arg("speeds_mps") = py::none(),
+           py::kw_only(), py::arg("keep_control") = false,
+           "Fly a waypoint path (n, 3) NED [m] from its first leg; keep_control keeps the controllers' states.")
+      .def("set_line", &PyMission::setLine, py::arg("origin_ned"), py::arg("course_rad"), py::arg("length_m"),
+           py::kw_only(), py::arg("keep_control") = false,
+           "Follow a straight line (a point NED [m], its z the depth; course [rad]) for length_m [m].")
+      .def("set_orbit", &PyMission::setOrbit, py::arg("centre_ned"), py::arg("radius_m"), py::arg("clockwise"),
+           py::arg("length_m"), py::kw_only(), py::arg("keep_control") = false,
+           "Follow a circle (centre NED [m], its z the depth; radius [m]) for length_m [m].")
+      .def("update", &PyMission::update, py::arg("nav"), py::arg("dt_s"), py::kw_only(), py::arg("strict") = true,
+           "One tick. strict=False returns a held output (non-finite sample, dt <= 0, not configured) "
+           "with its status instead of raising StatusError.")
+      .def("reset", &PyMission::reset, "Back to the start of the path; parameters and path kept.")
+      .def_property_readonly("source", [](const PyMission& p) { return sourceName(p.core().source()); })
+      .def_property_readonly("field_distance_flown_m", [](const PyMission& p) { return p.core().fieldDistanceFlown(); },
+                             "distance flown on a field mission [m] (0 for waypoints)")
+      .def_property_readonly("last_output", [](const PyMission& p) { return p.core().lastOutput(); });
 }
 
 }  // namespace auvlos::python

@@ -16,8 +16,9 @@ Simulator
       .kpi: dict {kpi.csv column: array}, .summary
   Plant(scenario), Current(scenario)  the 6-DOF plant and the scenario's current, stepped from Python
 Core (double precision, configured from a scenario's keys)
-  PathFollower(scenario)              LOS guidance + autopilot: update(NavState, dt_s)
-  LosGuidance(scenario), Autopilot(scenario)  the two stages on their own
+  Mission(scenario)                   the whole tick (navigation check, LOS or field, autopilot):
+                                      update(NavState, dt_s) -> MissionOutput
+  LosGuidance(scenario), Autopilot(scenario)  its stages on their own
 Errors
   ScenarioError   the loader's message ("FILE:LINE: key 'k': ...")
   StatusError     a core/plant status; .status is its name (STATUS_NAMES)

@@ -69,6 +69,16 @@ constexpr std::array<ColumnDoc, kCsvColumns.size()> kColumnDocs{{
     {"<U", "-", "navigation health (NavHealth name)"},
     {"<U", "-", "navigation action: use, dead_reckon or hold"},
     {"float64", "s", "time since the last accepted position fix"},
+    {"float64", "m", "navigation sample fed to the tick: north x (noise and faults included)"},
+    {"float64", "m", "navigation sample: east y"},
+    {"float64", "m", "navigation sample: depth z"},
+    {"float64", "rad", "navigation sample: roll phi"},
+    {"float64", "rad", "navigation sample: pitch theta"},
+    {"float64", "rad", "navigation sample: heading psi"},
+    {"float64", "m/s", "navigation sample: surge u"},
+    {"float64", "m/s", "navigation sample: sway v"},
+    {"float64", "rad/s", "navigation sample: pitch rate q"},
+    {"float64", "rad/s", "navigation sample: yaw rate r"},
 }};
 
 constexpr std::size_t kSegmentColumn = 22;
@@ -157,7 +167,13 @@ class ColumnObserver : public sim::Observer {
     names_[0].push(s.status);
     names_[1].push(s.nav_health);
     names_[2].push(s.nav_action);
-    numbers_[kCsvColumns.size() - 1].push_back(s.nav_fix_age_s);
+    i = kStatusColumn + 3;
+    num(s.nav_fix_age_s);
+    const NavState<double>& n = s.nav;
+    for (const double v : {n.pos_ned.x(), n.pos_ned.y(), n.pos_ned.z(), n.roll_rad, n.pitch_rad, n.heading_rad,
+                           n.surge_mps, n.sway_mps, n.pitch_rate_radps, n.yaw_rate_radps}) {
+      num(v);
+    }
   }
 
   void commitCsv() {
@@ -533,15 +549,16 @@ keys are converted by the loader).)doc")
                              "the 'key=value' overrides applied when it was loaded")
       .def_property_readonly("path_source", [](const ScenarioHandle& h) { return sim::toString(h.scenario.path_source); },
                              "waypoints, planner or path_field")
-      .def_property_readonly("guidance_law", [](const ScenarioHandle& h) { return sim::toString(h.scenario.guidance.law); })
-      .def_property_readonly("speed_mps", [](const ScenarioHandle& h) { return h.scenario.speed_mps; },
+      .def_property_readonly("guidance_law", [](const ScenarioHandle& h) { return sim::toString(h.scenario.mission.guidance.horizontal.law); },
+                             "law of the horizontal axis: los, ilos or alos")
+      .def_property_readonly("speed_mps", [](const ScenarioHandle& h) { return h.scenario.mission.guidance.default_speed_mps; },
                              "desired surge speed u_d [m/s]")
       .def_property_readonly("dt_s", [](const ScenarioHandle& h) { return h.scenario.sim.dt_s; }, "control and plant step [s]")
       .def_property_readonly("t_max_s", [](const ScenarioHandle& h) { return h.scenario.sim.t_max_s; }, "time limit [s]")
       .def_property_readonly("log_rate_hz", [](const ScenarioHandle& h) { return h.scenario.sim.log_rate_hz; },
                              "log rows per simulated second [Hz]")
       .def_property_readonly("seed", [](const ScenarioHandle& h) { return h.scenario.sim.seed; })
-      .def_property_readonly("capture_m", [](const ScenarioHandle& h) { return h.scenario.guidance.capture_m; },
+      .def_property_readonly("capture_m", [](const ScenarioHandle& h) { return h.scenario.capture_m; },
                              "capture threshold of the summary's track statistics [m]")
       .def_property_readonly("waypoints_ned_m", [](const ScenarioHandle& h) {
             std::vector<Vec3<double>> w;

@@ -28,7 +28,7 @@ def three_wp(three_wp_path):
 
 
 def test_the_python_loop_flies_three_wp_to_completion(three_wp):
-    out, rows = fly(three_wp, auvlos.PathFollower(three_wp), auvlos.Plant(three_wp))
+    out, rows = fly(three_wp, auvlos.Mission(three_wp), auvlos.Plant(three_wp))
     assert out.status == "finished" and out.guidance.finished
     assert out.guidance.segment == 2
     end = three_wp.waypoints_ned_m[-1]
@@ -37,12 +37,12 @@ def test_the_python_loop_flies_three_wp_to_completion(three_wp):
     assert np.max(np.abs(rows[rows[:, 0] > 60, 8])) < 15.0  # cross-track after the first turn [m]
 
 
-@pytest.mark.parametrize("name", ["three_wp", "cross_current_alos"])
+@pytest.mark.parametrize("name", ["three_wp", "cross_current_alos", "orbit_field"])
 def test_the_python_loop_is_auvsims_loop_bit_for_bit(name, source_dir):
     s = auvlos.load_scenario(source_dir / "scenarios" / f"{name}.yaml")
     log = auvlos.run(s).log
     every = round(1.0 / (s.log_rate_hz * s.dt_s))
-    _, rows = fly(s, auvlos.PathFollower(s), auvlos.Plant(s), every, auvlos.Current(s))
+    _, rows = fly(s, auvlos.Mission(s), auvlos.Plant(s), every, auvlos.Current(s))
     assert len(rows) == len(log["t_s"])
     for c, name in enumerate(["t_s", "x_m", "y_m", "z_m", "phi_rad", "theta_rad", "psi_rad", "delta_r_cmd_rad", "y_e_m"]):
         assert np.array_equal(rows[:, c], log[name]), name
@@ -78,14 +78,14 @@ def test_one_stage_replaced_in_python(three_wp):
 
 
 def test_bad_input_raises_with_the_status_name(three_wp):
-    f = auvlos.PathFollower(three_wp)
+    f = auvlos.Mission(three_wp)
     good = f.update(auvlos.NavState(pos_ned=[0, 0, 5], surge_mps=1.3), 0.02)
     assert good.status == "ok"
     nan = auvlos.NavState(pos_ned=[float("nan"), 0, 5])
     with pytest.raises(auvlos.StatusError) as info:
         f.update(nan, 0.02)
     assert info.value.status == "non_finite_input"
-    assert "PathFollower.update: non_finite_input" in str(info.value)
+    assert "Mission.update: non_finite_input" in str(info.value)
     held = f.update(nan, 0.02, strict=False)  # the core's own behaviour: output held, status says why
     assert held.status == "non_finite_input"
     assert held.command.rudder_rad == good.command.rudder_rad and math.isfinite(held.command.rpm)
@@ -105,3 +105,15 @@ def test_plant_refusals_raise(three_wp):
     assert np.array_equal(plant.eta, before)
     with pytest.raises(auvlos.StatusError, match="pitch_singular"):
         plant.set_state([0, 0, 5, 0, math.radians(89), 0], [0] * 6)
+
+
+def test_the_mission_knows_its_source_and_replans(source_dir, three_wp):
+    orbit = auvlos.Mission(auvlos.load_scenario(source_dir / "scenarios" / "orbit_field.yaml"))
+    assert orbit.source == "orbit_field"
+    m = auvlos.Mission(three_wp)
+    assert m.source == "waypoints"
+    m.set_line([0, 0, 5], 0.0, 100.0)
+    out = m.update(auvlos.NavState(pos_ned=[0, 3, 5], surge_mps=1.3), 0.02)
+    assert out.source == "line_field" and out.navigation.action == "use"
+    with pytest.raises(auvlos.StatusError, match="invalid_parameter"):
+        m.set_orbit([0, 0, 5], -1.0, True, 100.0)

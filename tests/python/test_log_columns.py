@@ -20,7 +20,9 @@ def run(three_wp_path):
 def test_columns_are_the_csv_header_in_order(run):
     names = [c[0] for c in auvlos.LOG_COLUMNS]
     assert list(run.log) == names
-    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 31
+    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 41
+    assert names[-10:] == ["nav_x_m", "nav_y_m", "nav_z_m", "nav_phi_rad", "nav_theta_rad", "nav_psi_rad",
+                           "nav_u_mps", "nav_v_mps", "nav_q_radps", "nav_r_radps"]
 
 
 def test_dtypes_are_the_documented_ones(run):
@@ -58,6 +60,7 @@ def test_values_are_in_their_units(run, three_wp_path):
     assert set(np.unique(log["segment"])) == {0, 1, 2}
     assert log["status"][-1] == "finished" and set(log["status"][:-1]) == {"ok"}
     assert set(log["nav_health"]) == {"ok"} and set(log["nav_action"]) == {"use"}
+    assert np.array_equal(log["nav_x_m"], log["x_m"]) and np.array_equal(log["nav_v_mps"], log["v_mps"])  # no noise
     end = s.waypoints_ned_m[-1]
     assert math.hypot(log["x_m"][-1] - end[0], log["y_m"][-1] - end[1]) < 1.0
 

@@ -55,7 +55,7 @@ def test_every_public_function_and_class_has_a_docstring():
 
 def test_help_names_the_entry_points_and_the_units():
     text = pydoc.render_doc(auvlos, renderer=pydoc.plaintext)
-    for word in ("load_scenario", "scenario_from_dict", "run_campaign", "PathFollower", "StatusError",
+    for word in ("load_scenario", "scenario_from_dict", "run_campaign", "Mission", "StatusError",
                  "LOG_COLUMNS", "radians", "NED", "GIL"):
         assert word in text, word
     assert "dict {CSV column" in auvlos.RunResult.log.__doc__

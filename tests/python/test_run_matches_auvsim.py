@@ -13,6 +13,9 @@ import pytest
 import auvlos
 
 WALL_CLOCK_KEYS = {"wall_time_s", "real_time_factor"}
+# The navigation sample's columns: shortest round-trip text instead of 9 digits (csv_log.cpp).
+EXACT_COLUMNS = {"nav_x_m", "nav_y_m", "nav_z_m", "nav_phi_rad", "nav_theta_rad", "nav_psi_rad", "nav_u_mps",
+                 "nav_v_mps", "nav_q_radps", "nav_r_radps"}
 
 
 def auvsim_run(auvsim, scenario_path, out_dir, *sets):
@@ -45,7 +48,10 @@ def assert_log_equals_csv(log, header, rows):
     for c, name in enumerate(header):
         col = log[name]
         want = [r[c] for r in rows]
-        got = [csv_cell(v, col.dtype) for v in col]
+        if name in EXACT_COLUMNS:  # written to read back to the same double
+            got, want = list(col), [float(x) for x in want]
+        else:
+            got = [csv_cell(v, col.dtype) for v in col]
         mismatch = [i for i, (a, b) in enumerate(zip(got, want)) if a != b]
         assert not mismatch, f"column {name}: row {mismatch[0]}: {got[mismatch[0]]} != {want[mismatch[0]]}"
 
