@@ -58,7 +58,7 @@ def assert_log_equals_csv(log, header, rows):
 
 def assert_summary_equals_json(summary, json_summary):
     """The dict holds full doubles; summary.json writes them with 9 significant digits (null
-    for NaN), integers and bools as they are."""
+    for NaN; a whole number may be spelled 300.0), integers and bools as they are."""
     assert set(summary) == set(json_summary)
     for key, want in json_summary.items():
         if key in WALL_CLOCK_KEYS:
@@ -71,7 +71,7 @@ def assert_summary_equals_json(summary, json_summary):
         elif isinstance(got, int):
             assert str(got) == want, (key, got, want)
         else:
-            assert isinstance(got, float) and csv_cell(got, np.dtype(float)) == want, (key, got, want)
+            assert isinstance(got, float) and float("%.9g" % got) == float(want), (key, got, want)
 
 
 def test_three_wp_log_and_summary_equal_auvsim(tmp_path, auvsim, three_wp_path):
