@@ -5,23 +5,27 @@
 # the goals and the commands). .data and .bss of the core are 0 by design: no global state.
 # The core object is the whole Mission tick, LQR heading design (DARE) and depth hold
 # included, since the images select the laws at run time through the parameters.
+# Raised with the Mission (one object for every front end): the tick now includes the
+# navigation-health check (two distances and a copy of the sample per tick) and the core the
+# line and orbit vector fields. Measured then (M4 / M7): .text 30336 / 32448 B, tick mean
+# 2351 / 2660 and worst 2784 / 3265 instructions, painted stack 728 / 1120 B.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 25300)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 33400)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 48)
-set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1000)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 640)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2500)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2050)
+set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 80)
+set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1130)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 800)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 3060)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2590)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 27200)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 35700)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 1900)
 set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1152)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3000)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2400)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3600)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2930)

@@ -564,39 +564,39 @@ const std::vector<Entry>& schema() {
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.planner.obstacles = parseList<ScenarioObstacle>(n, k, c, "obstacles", parseObstacle);
                  }});
-    t.push_back(number("planner.attractive_gain", "-", positive(), AUVLOS_REF(planner.attractive_gain),
+    t.push_back(number("planner.attractive_gain", "-", positive(), AUVLOS_REF(planner.field.attractive_gain),
                        "attractive gain zeta of U_att"));
-    t.push_back(number("planner.conic_distance_m", "m", positive(), AUVLOS_REF(planner.conic_distance_m),
+    t.push_back(number("planner.conic_distance_m", "m", positive(), AUVLOS_REF(planner.field.switch_distance_m),
                        "distance d* where U_att turns from quadratic to conic"));
-    t.push_back(number("planner.repulsive_gain", "-", positive(), AUVLOS_REF(planner.repulsive_gain),
+    t.push_back(number("planner.repulsive_gain", "-", positive(), AUVLOS_REF(planner.field.repulsive_gain),
                        "repulsive gain eta of U_rep"));
-    t.push_back(number("planner.influence_m", "m", positive(), AUVLOS_REF(planner.influence_m),
+    t.push_back(number("planner.influence_m", "m", positive(), AUVLOS_REF(planner.field.influence_distance_m),
                        "influence distance rho0 of each obstacle"));
-    t.push_back(number("planner.step_m", "m", openClosed(0, 100), AUVLOS_REF(planner.step_m),
+    t.push_back(number("planner.step_m", "m", openClosed(0, 100), AUVLOS_REF(planner.plan.step_m),
                        "streamline step ds"));
-    t.push_back(number("planner.waypoint_spacing_m", "m", positive(), AUVLOS_REF(planner.waypoint_spacing_m),
+    t.push_back(number("planner.waypoint_spacing_m", "m", positive(), AUVLOS_REF(planner.plan.max_spacing_m),
                        "spacing of the waypoints taken from the streamline"));
-    t.push_back(number("planner.goal_tolerance_m", "m", positive(), AUVLOS_REF(planner.goal_tolerance_m),
+    t.push_back(number("planner.goal_tolerance_m", "m", positive(), AUVLOS_REF(planner.plan.goal_tolerance_m),
                        "the plan ends this close to the goal"));
-    t.push_back(number("planner.min_force", "-", positive(), AUVLOS_REF(planner.min_force),
+    t.push_back(number("planner.min_force", "-", positive(), AUVLOS_REF(planner.plan.min_force),
                        "|F| below this away from the goal is a local minimum"));
-    t.push_back({{"planner.max_steps", "integer", "-", std::to_string(defaults().planner.max_steps),
+    t.push_back({{"planner.max_steps", "integer", "-", std::to_string(defaults().planner.plan.max_steps),
                   "[1, 1000000]", "streamline step budget"},
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
-                   s.planner.max_steps = static_cast<int>(parseInteger(n, k, c, closed(1, 1e6)));
+                   s.planner.plan.max_steps = static_cast<std::size_t>(parseInteger(n, k, c, closed(1, 1e6)));
                  }});
-    t.push_back({{"planner.stall_window_steps", "integer", "-", std::to_string(defaults().planner.stall_window_steps),
+    t.push_back({{"planner.stall_window_steps", "integer", "-", std::to_string(defaults().planner.plan.stall_window_steps),
                   "[2, 1000000]", "stall check: steps per window W"},
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
-                   s.planner.stall_window_steps = static_cast<int>(parseInteger(n, k, c, closed(2, 1e6)));
+                   s.planner.plan.stall_window_steps = static_cast<std::size_t>(parseInteger(n, k, c, closed(2, 1e6)));
                  }});
-    t.push_back(number("planner.stall_fraction", "-", Range{0, 1, true, true}, AUVLOS_REF(planner.stall_fraction),
+    t.push_back(number("planner.stall_fraction", "-", Range{0, 1, true, true}, AUVLOS_REF(planner.plan.stall_fraction),
                        "stalled when the net displacement over a window is below this times W * step_m"));
     t.push_back(degrees("planner.max_heading_change_deg", openClosed(0, 180),
-                        AUVLOS_REF(planner.max_heading_change_rad), "streamline turn that starts a new waypoint"));
-    t.push_back(number("planner.min_segment_m", "m", positive(), AUVLOS_REF(planner.min_segment_m),
+                        AUVLOS_REF(planner.plan.max_heading_change_rad), "streamline turn that starts a new waypoint"));
+    t.push_back(number("planner.min_segment_m", "m", positive(), AUVLOS_REF(planner.plan.min_segment_m),
                        "shortest planned segment (capped at waypoint_spacing_m)"));
     t.push_back(required(choice<FieldShape>("path_field.shape", AUVLOS_REF(path_field.shape),
                                             "vector field: straight line or circular orbit")));
@@ -920,7 +920,7 @@ void checkCrossKeys(Scenario& s, const Context& ctx) {
   }
   if (s.path_source == PathSource::kPlanner) {
     const Vec3<double> start = s.planner.has_start ? s.planner.start_ned_m : s.initial.pos_ned_m;
-    if ((s.planner.goal_ned_m - start).norm() <= s.planner.goal_tolerance_m) {
+    if ((s.planner.goal_ned_m - start).norm() <= s.planner.plan.goal_tolerance_m) {
       ctx.failAt("planner.goal_ned_m", "must be farther than planner.goal_tolerance_m from the start (got " +
                                            formatVec(s.planner.goal_ned_m) + ")");
     }

@@ -57,26 +57,11 @@ std::optional<CoreParamError> checkControl(const AutopilotParams<double>& a) {
 
 }  // namespace
 
-PotentialFieldParams<double> potentialFieldParams(const Scenario& s) {
-  PotentialFieldParams<double> p;
-  p.attractive_gain = s.planner.attractive_gain;
-  p.switch_distance_m = s.planner.conic_distance_m;
-  p.repulsive_gain = s.planner.repulsive_gain;
-  p.influence_distance_m = s.planner.influence_m;
-  return p;
-}
+PotentialFieldParams<double> potentialFieldParams(const Scenario& s) { return s.planner.field; }
 
 FieldPlannerParams<double> plannerParams(const Scenario& s) {
-  FieldPlannerParams<double> p;
-  p.step_m = s.planner.step_m;
-  p.max_steps = static_cast<std::size_t>(s.planner.max_steps);
-  p.goal_tolerance_m = s.planner.goal_tolerance_m;
-  p.min_force = s.planner.min_force;
-  p.stall_window_steps = static_cast<std::size_t>(s.planner.stall_window_steps);
-  p.stall_fraction = s.planner.stall_fraction;
-  p.max_heading_change_rad = s.planner.max_heading_change_rad;
-  p.max_spacing_m = s.planner.waypoint_spacing_m;
-  p.min_segment_m = std::min(s.planner.min_segment_m, p.max_spacing_m);
+  FieldPlannerParams<double> p = s.planner.plan;
+  p.min_segment_m = std::min(p.min_segment_m, p.max_spacing_m);  // documented: capped at the spacing
   return p;
 }
 

@@ -27,13 +27,15 @@
 
 namespace auvlos {
 
-/// Gains of the potential field. All must be finite and > 0.
+/// Gains of the potential field. All must be finite and > 0. The defaults are for a vehicle
+/// planning around obstacles of metres to tens of metres over a few hundred metres (the
+/// simulator's planner scenarios use them as they are).
 template <class T>
 struct PotentialFieldParams {
   T attractive_gain{T(1)};        ///< zeta [1/m^2]
-  T switch_distance_m{T(10)};     ///< d*: quadratic inside, conic beyond [m]
-  T repulsive_gain{T(100)};       ///< eta [m^2]
-  T influence_distance_m{T(10)};  ///< rho0: no repulsion farther than this from a surface [m]
+  T switch_distance_m{T(50)};     ///< d*: quadratic inside, conic beyond [m]
+  T repulsive_gain{T(5000)};      ///< eta [m^2]
+  T influence_distance_m{T(30)};  ///< rho0: no repulsion farther than this from a surface [m]
 };
 
 /// A spherical obstacle in NED.

@@ -41,14 +41,14 @@ namespace auvlos {
 /// Parameters of the field planner.
 template <class T>
 struct FieldPlannerParams {
-  T step_m{T(0.5)};                           ///< ds, streamline step, > 0 [m]
-  std::size_t max_steps{20000};               ///< step budget, >= 1
-  T goal_tolerance_m{T(1)};                   ///< reached within this of the goal, > 0 [m]
-  T min_force{T(1e-4)};                       ///< |F| below this away from the goal is a minimum, >= 0 [1/m]
+  T step_m{T(1)};                             ///< ds, streamline step, > 0 [m]
+  std::size_t max_steps{5000};                ///< step budget, >= 1
+  T goal_tolerance_m{T(2)};                   ///< reached within this of the goal, > 0 [m]
+  T min_force{T(1e-3)};                       ///< |F| below this away from the goal is a minimum, >= 0 [1/m]
   std::size_t stall_window_steps{40};         ///< W, steps per stall check, >= 2
   T stall_fraction{T(0.25)};                  ///< stalled when net displacement < this * W * ds, in (0, 1) [-]
   T max_heading_change_rad{kPi<T> / T(18)};   ///< turn that starts a new waypoint, in (0, pi] [rad]
-  T max_spacing_m{T(50)};                     ///< longest segment, >= min_segment_m [m]
+  T max_spacing_m{T(40)};                     ///< longest segment, >= min_segment_m [m]
   T min_segment_m{T(5)};                      ///< shortest segment (except where clearance needs one), > 0 [m]
 };
 

@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "auvlos/field/potential_field.hpp"
 #include "auvlos/mission/mission.hpp"
+#include "auvlos/planner/field_planner.hpp"
 #include "auvlos/sim/nav/nav_faults.hpp"
 #include "auvlos/sim/plant/current.hpp"
 #include "auvlos/sim/plant/plant.hpp"
@@ -57,24 +59,15 @@ struct InitialConfig {
   double speed_mps{0.0};                         ///< start surge speed u [m/s]
 };
 
+/// `planner:` the plan's end points and obstacles; its field and streamline parameters are
+/// the core's own structs, bound key by key by the loader.
 struct PlannerConfig {
   bool has_start{false};                          ///< false: start at `initial.position_ned_m`
   Vec3<double> start_ned_m{Vec3<double>::Zero()}; ///< plan start, NED [m]
   Vec3<double> goal_ned_m{Vec3<double>::Zero()};  ///< plan goal, NED [m] (required)
   std::vector<ScenarioObstacle> obstacles;        ///< obstacles
-  double attractive_gain{1.0};                    ///< zeta of U_att [1/s or N/m]
-  double conic_distance_m{50.0};                  ///< d*: quadratic inside, conic outside [m]
-  double repulsive_gain{5000.0};                  ///< eta of U_rep [m^3]
-  double influence_m{30.0};                       ///< rho0: obstacle influence distance from its surface [m]
-  double step_m{1.0};                             ///< streamline integration step ds [m]
-  double waypoint_spacing_m{40.0};                ///< decimation of the streamline into waypoints [m]
-  double goal_tolerance_m{2.0};                   ///< the plan ends this close to the goal [m]
-  double min_force{1e-3};                         ///< |F| below this away from the goal is a local minimum
-  int max_steps{5000};                            ///< streamline step budget
-  int stall_window_steps{40};                     ///< W: steps per stall check
-  double stall_fraction{0.25};                    ///< stalled when net displacement < this * W * ds [-]
-  double max_heading_change_rad{0.17453292519943295};  ///< turn of the streamline that starts a waypoint [rad]
-  double min_segment_m{5.0};                      ///< shortest planned segment (capped at the spacing) [m]
+  PotentialFieldParams<double> field{};           ///< attractive and repulsive gains, distances
+  FieldPlannerParams<double> plan{};              ///< streamline step, budget, stall and decimation
 };
 
 /// The geometry of a `path_field:` mission; the fields' parameters (approach angle, gain,
