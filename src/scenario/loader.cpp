@@ -402,7 +402,7 @@ Entry number(std::string key, std::string unit, Range range, const Refs<double>&
             }
           }};
 }
-Entry number(std::string key, std::string unit, Range range, const Ref<double>& ref, std::string meaning) {
+Entry number(std::string key, std::string unit, const Range& range, const Ref<double>& ref, std::string meaning) {
   return number(std::move(key), std::move(unit), range, Refs<double>{ref}, std::move(meaning));
 }
 
@@ -417,7 +417,7 @@ Entry degrees(std::string key, Range range_deg, const Refs<double>& refs_rad, st
             }
           }};
 }
-Entry degrees(std::string key, Range range_deg, const Ref<double>& ref_rad, std::string meaning) {
+Entry degrees(std::string key, const Range& range_deg, const Ref<double>& ref_rad, std::string meaning) {
   return degrees(std::move(key), range_deg, Refs<double>{ref_rad}, std::move(meaning));
 }
 
