@@ -220,7 +220,9 @@ py::dict summaryDict(const sim::Summary& s) {
   d["status"] = s.status;
   d["reached"] = s.reached;
   d["waypoints_reached"] = s.waypoints_reached;
+  d["waypoints_passed"] = s.waypoints_passed;
   d["waypoints_total"] = s.waypoints_total;
+  d["worst_miss_m"] = s.worst_miss_m;
   d["sim_time_s"] = s.sim_time_s;
   d["path_length_m"] = s.path_length_m;
   d["captured"] = s.captured;
@@ -240,6 +242,16 @@ py::dict summaryDict(const sim::Summary& s) {
   d["nav_dead_reckoned_ticks"] = s.nav_dead_reckoned_ticks;
   d["nav_held_ticks"] = s.nav_held_ticks;
   d["exit_code"] = s.exit_code;
+  py::list records;
+  for (const sim::WaypointRecord& w : s.waypoints) {
+    py::dict r;
+    r["index"] = w.index;
+    r["time_s"] = w.time_s;
+    r["closest_m"] = w.closest_m;
+    r["result"] = w.reached ? "reached" : "passed";
+    records.append(r);
+  }
+  d["waypoints"] = records;
   return d;
 }
 
@@ -270,6 +282,8 @@ py::dict campaignSummaryDict(const sim::CampaignSummary& s) {
   d["cross_track_rms_m"] = statsDict(s.cross_track_rms_m);
   d["cross_track_max_m"] = statsDict(s.cross_track_max_m);
   d["final_position_error_m"] = statsDict(s.final_position_error_m);
+  d["waypoints_passed"] = s.waypoints_passed;
+  d["worst_miss_m"] = statsDict(s.worst_miss_m);
   return d;
 }
 
@@ -281,6 +295,8 @@ py::dict kpiColumns(const std::vector<sim::KpiRow>& rows) {
   std::array<std::vector<double>, 6> draw;
   std::vector<bool> reached_flags(n);
   std::vector<std::int32_t> waypoints(n);
+  std::vector<std::int32_t> passed(n);
+  std::vector<double> miss(n);
   std::array<std::vector<double>, 4> kpi;
   for (auto& v : draw) {
     v.resize(n);
@@ -304,6 +320,8 @@ py::dict kpiColumns(const std::vector<sim::KpiRow>& rows) {
     reached_w(static_cast<py::ssize_t>(i)) = r.reached;
     status.push(r.status.c_str());
     waypoints[i] = r.waypoints_reached;
+    passed[i] = r.waypoints_passed;
+    miss[i] = r.worst_miss_m;
     kpi[0][i] = r.time_s;
     kpi[1][i] = r.cross_track_rms_m;
     kpi[2][i] = r.cross_track_max_m;
@@ -320,6 +338,8 @@ py::dict kpiColumns(const std::vector<sim::KpiRow>& rows) {
   d["reached"] = reached;
   d["status"] = status.array();
   d["waypoints_reached"] = adopt(std::move(waypoints));
+  d["waypoints_passed"] = adopt(std::move(passed));
+  d["worst_miss_m"] = adopt(std::move(miss));
   const char* kpi_names[] = {"time_s", "cross_track_rms_m", "cross_track_max_m", "final_position_error_m"};
   for (std::size_t k = 0; k < kpi.size(); ++k) {
     d[kpi_names[k]] = adopt(std::move(kpi[k]));

@@ -86,6 +86,8 @@ KpiRow kpiOf(const RunDraw& draw, const RunResult& r) {
   row.reached = r.summary.reached;
   row.status = r.summary.status;
   row.waypoints_reached = r.summary.waypoints_reached;
+  row.waypoints_passed = r.summary.waypoints_passed;
+  row.worst_miss_m = r.summary.worst_miss_m;
   row.time_s = r.summary.sim_time_s;
   row.cross_track_rms_m = r.summary.cross_track_rms_m;
   row.cross_track_max_m = r.summary.cross_track_max_m;
@@ -97,7 +99,7 @@ KpiRow kpiOf(const RunDraw& draw, const RunResult& r) {
 KpiRow kept(KpiRow row) {
   RunDraw& d = row.draw;
   for (double* v : {&d.north_offset_m, &d.east_offset_m, &d.depth_offset_m, &d.heading_offset_rad,
-                    &d.current_speed_mps, &d.current_direction_rad, &row.time_s, &row.cross_track_rms_m,
+                    &d.current_speed_mps, &d.current_direction_rad, &row.time_s, &row.worst_miss_m, &row.cross_track_rms_m,
                     &row.cross_track_max_m, &row.final_position_error_m}) {
     *v = keep(*v);
   }
@@ -278,8 +280,8 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
 const std::string& kpiCsvHeader() {
   static const std::string header =
       "run,seed,north_offset_m,east_offset_m,depth_offset_m,heading_offset_rad,current_speed_mps,"
-      "current_direction_rad,reached,status,waypoints_reached,time_s,cross_track_rms_m,cross_track_max_m,"
-      "final_position_error_m";
+      "current_direction_rad,reached,status,waypoints_reached,waypoints_passed,worst_miss_m,time_s,"
+      "cross_track_rms_m,cross_track_max_m,final_position_error_m";
   return header;
 }
 
@@ -290,7 +292,8 @@ std::string toKpiCsv(const std::vector<KpiRow>& rows) {
     out += std::to_string(d.run) + "," + std::to_string(d.seed) + "," + number(d.north_offset_m) + "," +
            number(d.east_offset_m) + "," + number(d.depth_offset_m) + "," + number(d.heading_offset_rad) + "," +
            number(d.current_speed_mps) + "," + number(d.current_direction_rad) + "," + (r.reached ? "1" : "0") +
-           "," + r.status + "," + std::to_string(r.waypoints_reached) + "," + number(r.time_s) + "," +
+           "," + r.status + "," + std::to_string(r.waypoints_reached) + "," +
+           std::to_string(r.waypoints_passed) + "," + number(r.worst_miss_m) + "," + number(r.time_s) + "," +
            number(r.cross_track_rms_m) + "," + number(r.cross_track_max_m) + "," +
            number(r.final_position_error_m) + "\n";
   }
@@ -314,8 +317,8 @@ std::vector<KpiRow> parseKpiCsv(const std::string& text, const std::string& orig
     if (rows.size() == kMaxCampaignRuns) {
       throw bad("more than " + std::to_string(kMaxCampaignRuns) + " runs");
     }
-    if (f.size() != 15) {
-      throw bad("expected 15 fields, got " + std::to_string(f.size()));
+    if (f.size() != 17) {
+      throw bad("expected 17 fields, got " + std::to_string(f.size()));
     }
     const auto num = [&](const std::string& s) {
       char* end = nullptr;
@@ -345,10 +348,12 @@ std::vector<KpiRow> parseKpiCsv(const std::string& text, const std::string& orig
     r.reached = whole(f[8]) != 0;
     r.status = f[9];
     r.waypoints_reached = static_cast<int>(whole(f[10]));
-    r.time_s = num(f[11]);
-    r.cross_track_rms_m = num(f[12]);
-    r.cross_track_max_m = num(f[13]);
-    r.final_position_error_m = num(f[14]);
+    r.waypoints_passed = static_cast<int>(whole(f[11]));
+    r.worst_miss_m = num(f[12]);
+    r.time_s = num(f[13]);
+    r.cross_track_rms_m = num(f[14]);
+    r.cross_track_max_m = num(f[15]);
+    r.final_position_error_m = num(f[16]);
     rows.push_back(r);
   }
   return rows;
@@ -392,7 +397,10 @@ CampaignSummary summarise(const std::vector<KpiRow>& rows) {
   std::vector<double> rms;
   std::vector<double> max;
   std::vector<double> final_error;
+  std::vector<double> miss;
   for (const KpiRow& r : rows) {
+    s.waypoints_passed += static_cast<std::size_t>(r.waypoints_passed);
+    miss.push_back(r.worst_miss_m);
     s.reached += r.reached ? 1 : 0;
     ++s.statuses[r.status];
     if (r.reached) {
@@ -407,6 +415,7 @@ CampaignSummary summarise(const std::vector<KpiRow>& rows) {
   s.cross_track_rms_m = metricStats(rms);
   s.cross_track_max_m = metricStats(max);
   s.final_position_error_m = metricStats(final_error);
+  s.worst_miss_m = metricStats(miss);
   return s;
 }
 
@@ -439,6 +448,8 @@ std::string toJson(const CampaignSummary& s, const std::string& scenario_name, c
   j["cross_track_rms_m"] = stats(s.cross_track_rms_m);
   j["cross_track_max_m"] = stats(s.cross_track_max_m);
   j["final_position_error_m"] = stats(s.final_position_error_m);
+  j["waypoints_passed"] = s.waypoints_passed;
+  j["worst_miss_m"] = stats(s.worst_miss_m);
   return jsonText(j);
 }
 

@@ -43,7 +43,9 @@ std::string toJson(const Summary& s) {
   j["status"] = s.status;
   j["reached"] = s.reached;
   j["waypoints_reached"] = s.waypoints_reached;
+  j["waypoints_passed"] = s.waypoints_passed;
   j["waypoints_total"] = s.waypoints_total;
+  j["worst_miss_m"] = jsonNumber(s.worst_miss_m);
   j["sim_time_s"] = jsonNumber(s.sim_time_s);
   j["path_length_m"] = jsonNumber(s.path_length_m);
   j["captured"] = s.captured;
@@ -62,6 +64,16 @@ std::string toJson(const Summary& s) {
   j["nav_jumps_accepted"] = s.nav_jumps_accepted;
   j["nav_dead_reckoned_ticks"] = s.nav_dead_reckoned_ticks;
   j["nav_held_ticks"] = s.nav_held_ticks;
+  nlohmann::ordered_json records = nlohmann::ordered_json::array();
+  for (const WaypointRecord& w : s.waypoints) {
+    nlohmann::ordered_json r;
+    r["index"] = w.index;
+    r["time_s"] = jsonNumber(w.time_s);
+    r["closest_m"] = jsonNumber(w.closest_m);
+    r["result"] = w.reached ? "reached" : "passed";
+    records.push_back(r);
+  }
+  j["waypoints"] = records;
   j["exit_code"] = s.exit_code;
   return jsonText(j);
 }
@@ -71,7 +83,8 @@ std::string toText(const Summary& s) {
   out += "scenario        " + printable(s.scenario) + "\n";
   out += "status          " + s.status + (s.reached ? " (mission completed)\n" : " (mission failed)\n");
   out += "waypoints       " + std::to_string(s.waypoints_reached) + " of " + std::to_string(s.waypoints_total) +
-         " reached\n";
+         " reached, " + std::to_string(s.waypoints_passed) + " passed (worst miss " +
+         fixed(s.worst_miss_m, 2) + " m)\n";
   out += "time            " + fixed(s.sim_time_s, 2) + " s simulated, " + fixed(s.wall_time_s, 3) + " s wall (" +
          fixed(s.real_time_factor, 0) + "x real time)\n";
   out += "path length     " + fixed(s.path_length_m, 1) + " m\n";

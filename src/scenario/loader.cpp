@@ -644,7 +644,8 @@ const std::vector<Entry>& schema() {
                                    "waypoint switching: along-track fraction p* >= 1, remaining along-track "
                                    "distance <= R, or sphere of radius R"));
     t.push_back(number("guidance.acceptance_radius_m", "m", positive(), AUVLOS_REF(mission.guidance.switch_radius_m),
-                       "acceptance radius R (radius/sphere); must be shorter than every segment"));
+                       "acceptance radius R: a waypoint is reached when the vehicle comes within R of it (3-D), "
+                       "else passed; the radius/sphere rules switch at R (then shorter than every segment)"));
     t.push_back(number("guidance.integral_gain_mps", "m/s", nonNegative(),
                        {AUVLOS_REF(mission.guidance.horizontal.integral_gain), AUVLOS_REF(mission.guidance.vertical.integral_gain)},
                        "ILOS integral gain kappa (both axes)"));

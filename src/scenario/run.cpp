@@ -3,7 +3,9 @@
 #include "auvlos/sim/scenario/run.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -123,6 +125,69 @@ TickSample sampleOf(double t_s, const PlantState& x, const NavState<double>& nav
   return smp;
 }
 
+/// The per-waypoint records of a waypoint run: the closest 3-D approach to the active target,
+/// one record when the guidance moves on from it (switch or finish). Counted once per leg, so
+/// several switches in quick succession each leave their own record and none goes unnoticed.
+class WaypointLedger {
+ public:
+  WaypointLedger(const Path& path, double acceptance_radius_m) : path_(path), radius_m_(acceptance_radius_m) {}
+
+  /// One tick: `pos` flown to the target of `segment_before` (the active leg before the tick's
+  /// update), then the tick's `segment_after` and `finished`.
+  void tick(double t_s, const Vec3<double>& pos, int segment_before, int segment_after, bool finished) {
+    if (path_.size() < 2 || done_) {
+      return;
+    }
+    approach(pos, static_cast<std::size_t>(segment_before) + 1);
+    if (segment_after != segment_before || finished) {
+      record(t_s, static_cast<std::size_t>(segment_before) + 1);
+    }
+    for (int k = segment_before + 1; k < segment_after; ++k) {  // never: the core switches one leg a tick
+      record(t_s, static_cast<std::size_t>(k) + 1);
+    }
+    done_ = finished;
+    if (!finished) {
+      approach(pos, static_cast<std::size_t>(segment_after) + 1);
+    }
+  }
+
+  void fill(Summary& sum) const {
+    sum.waypoints = records_;
+    sum.waypoints_reached = 0;
+    sum.waypoints_passed = 0;
+    for (const WaypointRecord& r : records_) {
+      sum.waypoints_reached += r.reached ? 1 : 0;
+      sum.waypoints_passed += r.reached ? 0 : 1;
+      sum.worst_miss_m = std::isnan(sum.worst_miss_m) ? r.closest_m : std::max(sum.worst_miss_m, r.closest_m);
+    }
+  }
+
+ private:
+  void approach(const Vec3<double>& pos, std::size_t target) {
+    if (target < path_.size()) {
+      closest_m_ = std::min(closest_m_, (pos - path_.position(target)).norm());
+    }
+  }
+  void record(double t_s, std::size_t target) {
+    if (target >= path_.size()) {
+      return;
+    }
+    WaypointRecord r;
+    r.index = static_cast<int>(target);
+    r.time_s = t_s;
+    r.closest_m = closest_m_;
+    r.reached = closest_m_ <= radius_m_;
+    records_.push_back(r);
+    closest_m_ = std::numeric_limits<double>::infinity();
+  }
+
+  const Path& path_;
+  double radius_m_;                 ///< acceptance radius [m]
+  double closest_m_{std::numeric_limits<double>::infinity()};  ///< closest approach to the target [m]
+  bool done_{false};                ///< the last waypoint is recorded
+  std::vector<WaypointRecord> records_;
+};
+
 }  // namespace
 
 RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& options) {
@@ -177,7 +242,8 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   TrackStats vertical;
   double flown_m = 0.0;
   MissionStatus status = MissionStatus::kTimeLimit;
-  int switches = 0;
+  WaypointLedger ledger(path, s.mission.guidance.switch_radius_m);
+  const bool waypoint_run = s.path_source != PathSource::kPathField;
   int last_segment = 0;
   bool leg_captured = false;
   long k = 0;
@@ -195,7 +261,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const int segment = static_cast<int>(out.guidance.segment);
     const bool finished = out.guidance.finished;
     const bool switched = segment != last_segment;
-    switches += switched ? 1 : 0;
+    if (waypoint_run) {
+      ledger.tick(t, pos, last_segment, segment, finished);
+    }
     last_segment = segment;
     const double y_e = out.guidance.cross_track_m;
     const double z_e = out.guidance.vertical_track_m;
@@ -232,7 +300,11 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     }
     if (last) {
       sum.sim_time_s = t;
-      sum.waypoints_reached = switches + (finished && s.path_source != PathSource::kPathField ? 1 : 0);
+      if (waypoint_run) {
+        ledger.fill(sum);
+      } else {
+        sum.waypoints_reached = finished ? 1 : 0;
+      }
       if (s.path_source == PathSource::kPathField) {
         sum.final_position_error_m = std::hypot(y_e, z_e);
       } else {
@@ -244,7 +316,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     if (plant.step(cmd, c, dt) != PlantStatus::kOk) {
       status = MissionStatus::kPlantSingularity;
       sum.sim_time_s = t;
-      sum.waypoints_reached = switches;
+      if (waypoint_run) {
+        ledger.fill(sum);
+      }
       sum.final_position_error_m = path.size() > 0 ? (pos - path.position(path.size() - 1)).norm() : std::hypot(y_e, z_e);
       break;
     }

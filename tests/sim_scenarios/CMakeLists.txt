@@ -20,7 +20,7 @@ endfunction()
 # The seed's mission: all three waypoints, corner overshoot (the turns start at the corners,
 # along-track switching, 3 deg/s reference) under 10 m, no depth excursion on the 5 -> 15 m dive,
 # the last waypoint met at its end plane.
-auvlos_scenario_test(three_wp 0 "reached=true" "waypoints_reached=3" "cross_track_rms_m<3" "cross_track_max_m<10"
+auvlos_scenario_test(three_wp 0 "reached=true" "waypoints_reached=3" "waypoints_passed=0" "cross_track_rms_m<3" "cross_track_max_m<10"
                      "vertical_track_max_m<0.5" "final_position_error_m<0.5")
 auvlos_scenario_test(depth_3d 0 "reached=true" "waypoints_reached=3" "vertical_track_rms_m<0.5" "vertical_track_max_m<1")
 # Plain LOS in the 0.4 m/s cross current settles where its heading atan(y_e / Delta) crabs
@@ -30,8 +30,10 @@ auvlos_scenario_test(cross_current_los 0 "reached=true" "final_position_error_m>
                      "cross_track_rms_m>4")
 auvlos_scenario_test(cross_current_alos 0 "reached=true" "final_position_error_m<0.5" "cross_track_rms_m<1.5")
 # Survey: legs re-captured after each corner and flown within about 1 m RMS; the radius rule
-# meets the last waypoint R = 20 m before it (see the scenario header).
-auvlos_scenario_test(lawnmower 0 "reached=true" "waypoints_reached=7" "waypoints_total=7" "cross_track_rms_m<1.5"
+# switches when the remaining along-track distance is R = 20 m, so each corner is left at
+# sqrt(R^2 + y_e^2) from it: a hair over R (passed) or at R (reached); never more than
+# 20.5 m with the leg captured (|y_e| < 4.5 m).
+auvlos_scenario_test(lawnmower 0 "reached=true" "waypoints_total=7" "worst_miss_m<20.5" "cross_track_rms_m<1.5"
                      "cross_track_max_m<4" "final_position_error_m<20.5")
 auvlos_scenario_test(obstacles_planner 0 "reached=true" "final_position_error_m<1" "cross_track_rms_m<2")
 auvlos_scenario_test(local_minimum 1 "status=local_minimum" "reached=false")

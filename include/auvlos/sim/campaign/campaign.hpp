@@ -101,7 +101,9 @@ struct KpiRow {
   RunDraw draw{};
   bool reached{false};                   ///< mission completed
   std::string status;                    ///< MissionStatus name
-  int waypoints_reached{0};              ///< leg end points reached
+  int waypoints_reached{0};              ///< leg end points come within the acceptance radius of
+  int waypoints_passed{0};               ///< leg end points switched past outside it
+  double worst_miss_m{0.0};              ///< largest closest approach to a waypoint left behind [m] (NaN: none)
   double time_s{0.0};                    ///< simulated time at the end [s]
   double cross_track_rms_m{0.0};         ///< RMS of y_e after capture [m] (NaN: never captured)
   double cross_track_max_m{0.0};         ///< max |y_e| after capture [m] (NaN: never captured)
@@ -160,6 +162,8 @@ struct CampaignSummary {
   MetricStats cross_track_rms_m{};               ///< over the captured runs [m]
   MetricStats cross_track_max_m{};               ///< over the captured runs [m]
   MetricStats final_position_error_m{};          ///< over all runs [m]
+  std::size_t waypoints_passed{0};               ///< waypoints passed outside the acceptance radius, all runs
+  MetricStats worst_miss_m{};                    ///< each run's worst miss distance [m]
 };
 
 CampaignSummary summarise(const std::vector<KpiRow>& rows);

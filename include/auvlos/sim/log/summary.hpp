@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace auvlos::sim {
 
@@ -34,11 +35,25 @@ class TrackStats {
   std::size_t count_{0};  ///< samples
 };
 
+/// How a waypoint was left behind.
+///
+/// A waypoint is *reached* when the vehicle came within the acceptance radius
+/// (guidance.acceptance_radius_m) of it in 3-D while it was the active target; otherwise it was
+/// *passed*: the switching rule (end plane, along-track distance) moved on without it.
+struct WaypointRecord {
+  int index{0};                 ///< waypoint index in the path (1 = end of the first leg)
+  double time_s{0.0};           ///< time the guidance moved on from it (or the run ended) [s]
+  double closest_m{0.0};        ///< closest 3-D approach while it was the target [m]
+  bool reached{false};          ///< closest_m <= acceptance radius
+};
+
 struct Summary {
   std::string scenario;                 ///< scenario name
   std::string status;                   ///< mission status (see MissionStatus)
   bool reached{false};                  ///< mission completed
-  int waypoints_reached{0};             ///< leg end points reached (waypoints after the first)
+  int waypoints_reached{0};             ///< leg end points come within the acceptance radius of
+  int waypoints_passed{0};              ///< leg end points switched past outside the acceptance radius
+  double worst_miss_m{std::nan("")};    ///< largest closest approach over the waypoints left behind [m]
   int waypoints_total{0};               ///< leg end points (number of waypoints - 1)
   double sim_time_s{0.0};               ///< simulated time [s]
   double path_length_m{0.0};            ///< distance travelled [m]
@@ -59,6 +74,7 @@ struct Summary {
   int nav_dead_reckoned_ticks{0};       ///< ticks flown on a dead-reckoned position
   int nav_held_ticks{0};                ///< ticks whose command was held
   int exit_code{0};                     ///< 0 completed, 1 failed
+  std::vector<WaypointRecord> waypoints;  ///< one record per waypoint left behind, in order
 };
 
 /// The summary as a JSON object (RFC 8259; one key per line in the documented order, numbers

@@ -1,0 +1,96 @@
+// Per-waypoint records: "reached" only within the acceptance radius (3-D), otherwise "passed",
+// each with its closest approach, checked against the closest approach measured here from the
+// logged track (every tick logged).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "auvlos/sim/scenario/loader.hpp"
+#include "auvlos/sim/scenario/run.hpp"
+
+namespace {
+
+struct Track : auvlos::sim::Observer {
+  void onStart(const auvlos::sim::RunStart& s) override { path = s.path_ned_m; }
+  void onSample(const auvlos::sim::TickSample& s) override { samples.push_back(s); }
+  std::vector<auvlos::Vec3<double>> path;
+  std::vector<auvlos::sim::TickSample> samples;
+};
+
+/// Closest approach to each waypoint over the ticks it was the target, from the log alone: the
+/// active leg before the tick's update (the previous tick's segment + 1), and after a switch
+/// the new leg's end from the switching tick's position on.
+std::vector<double> closestFromLog(const Track& t) {
+  std::vector<double> closest(t.path.size(), std::numeric_limits<double>::infinity());
+  int before = 0;
+  for (const auto& s : t.samples) {
+    const auto target = static_cast<std::size_t>(before) + 1;
+    if (target < t.path.size()) {
+      const auvlos::Vec3<double> pos = s.eta.head<3>();
+      closest[target] = std::min(closest[target], (pos - t.path[target]).norm());
+    }
+    const auto next = static_cast<std::size_t>(s.segment) + 1;
+    if (s.segment != before && next < t.path.size()) {
+      const auvlos::Vec3<double> pos = s.eta.head<3>();
+      closest[next] = std::min(closest[next], (pos - t.path[next]).norm());
+    }
+    before = s.segment;
+  }
+  return closest;
+}
+
+void checkHonest(const auvlos::sim::Scenario& s, const auvlos::sim::RunResult& r, const Track& t) {
+  const double radius = s.mission.guidance.switch_radius_m;
+  const std::vector<double> closest = closestFromLog(t);
+  int reached = 0;
+  int passed = 0;
+  int index = 0;
+  for (const auto& w : r.summary.waypoints) {
+    CHECK(w.index == ++index);  // one record per waypoint, in order: none skipped
+    REQUIRE(static_cast<std::size_t>(w.index) < closest.size());
+    CHECK(std::fabs(w.closest_m - closest[static_cast<std::size_t>(w.index)]) < 1e-9);
+    CHECK(w.reached == (closest[static_cast<std::size_t>(w.index)] <= radius));
+    reached += w.reached ? 1 : 0;
+    passed += w.reached ? 0 : 1;
+  }
+  CHECK(r.summary.waypoints_reached == reached);
+  CHECK(r.summary.waypoints_passed == passed);
+}
+
+}  // namespace
+
+TEST_CASE("radius switching on short zig-zag legs reports the waypoints it passed", "[run][waypoints]") {
+  // Legs of 30 m turning 120 deg, radius rule with R = 12 m: the REMUS 100 turns on a radius
+  // of about 21 m at full rudder (docs/simulator.md), so it cannot fly within 12 m of every
+  // corner when each switch happens 12 m before it along the leg; the vehicle gets there anyway.
+  const auto s = auvlos::sim::loadScenarioFromString(R"(initial: {position_ned_m: [0, 0, 5], speed_mps: 1.3}
+waypoints: [[0, 0, 5], [30, 0, 5], [15, 26, 5], [45, 26, 5], [30, 52, 5], [60, 52, 5]]
+guidance: {switching: radius, acceptance_radius_m: 12}
+sim: {t_max_s: 400, dt_s: 0.05, log_rate_hz: 20}
+)",
+                                                     "zigzag.yaml");
+  Track t;
+  const auto r = auvlos::sim::runScenario(s, t);
+  checkHonest(s, r, t);
+  CHECK(r.summary.waypoints.size() == 5);
+  CHECK(r.summary.waypoints_passed > 0);  // some corner is missed by more than R
+  CHECK(r.summary.worst_miss_m > 12.0);
+}
+
+TEST_CASE("along-track switching on the seed's mission reaches every waypoint", "[run][waypoints]") {
+  // On track at each end plane (the legs are captured long before), so each closest approach
+  // is the cross-track error there: well inside R = 5 m.
+  const auto s = auvlos::sim::loadScenario(std::string(std::getenv("AUVLOS_SOURCE_DIR")) + "/scenarios/three_wp.yaml",
+                                     {"sim.dt_s=0.05", "sim.log_rate_hz=20"});
+  Track t;
+  const auto r = auvlos::sim::runScenario(s, t);
+  REQUIRE(r.status == auvlos::sim::MissionStatus::kCompleted);
+  checkHonest(s, r, t);
+  CHECK(r.summary.waypoints_reached == 3);
+  CHECK(r.summary.worst_miss_m < 1.0);
+}
