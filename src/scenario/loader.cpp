@@ -660,14 +660,23 @@ const std::vector<Entry>& schema() {
                        "|y_e| and |z_e| below this count as captured (summary statistics start there)"));
     t.push_back(number("guidance.monitor.max_track_error_m", "m", positive(),
                        AUVLOS_REF(mission.guidance.divergence.max_track_error_m),
-                       "divergence: sqrt(y_e^2 + z_e^2) above this for track_error_time_s"));
+                       "divergence: capture bound on |e| = sqrt(y_e^2 + z_e^2); once captured, |e| above this "
+                       "and not decreased over track_error_time_s is divergence"));
     t.push_back(number("guidance.monitor.track_error_time_s", "s", nonNegative(),
-                       AUVLOS_REF(mission.guidance.divergence.track_error_time_s), "divergence: persistence of the track error"));
+                       AUVLOS_REF(mission.guidance.divergence.track_error_time_s),
+                       "divergence: window over which a large |e| must decrease"));
     t.push_back(number("guidance.monitor.min_progress_mps", "m/s", nonNegative(),
                        AUVLOS_REF(mission.guidance.divergence.min_progress_mps),
-                       "divergence: along-track speed below this for progress_time_s"));
+                       "divergence: least mean gain of x_e - |e| (advance along or closing on the leg) over a window"));
     t.push_back(number("guidance.monitor.progress_time_s", "s", nonNegative(),
-                       AUVLOS_REF(mission.guidance.divergence.progress_time_s), "divergence: persistence of a stall"));
+                       AUVLOS_REF(mission.guidance.divergence.progress_time_s),
+                       "divergence: progress window once the leg is captured"));
+    t.push_back(number("guidance.monitor.approach_time_s", "s", nonNegative(),
+                       AUVLOS_REF(mission.guidance.divergence.approach_time_s),
+                       "divergence: progress window before capture and after a switch (a 180 deg turn-around fits)"));
+    t.push_back(number("guidance.monitor.transient_time_s", "s", nonNegative(),
+                       AUVLOS_REF(mission.guidance.divergence.transient_time_s),
+                       "divergence: post-switch transient, progress checked only (a U-turn at 3 deg/s fits)"));
     // control
     t.push_back(choice<VerticalControl>("control.vertical", AUVLOS_REF(mission.control.vertical),
                                         "vertical loop: pitch command from guidance, or depth hold on the "

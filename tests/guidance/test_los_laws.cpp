@@ -157,11 +157,24 @@ TEMPLATE_TEST_CASE("each switching rule decides as hand-worked geometry says", "
   CHECK(decide(SwitchRule::kAlongTrackDistance, 101, 50));
 }
 
-TEMPLATE_TEST_CASE("the monitor helpers compute V_e and persistence", "[guidance][monitor]", float, double) {
+TEMPLATE_TEST_CASE("the monitor helpers compute V_e and its windows", "[guidance][monitor]", float, double) {
   using T = TestType;
   CHECK_THAT(double(auvlos::lyapunovValue(T(3), T(4))), WithinAbs(12.5, 1e-6));
-  CHECK(auvlos::trackErrorAbove(auvlos::lyapunovValue(T(3), T(4)), T(4.9)));
-  CHECK_FALSE(auvlos::trackErrorAbove(auvlos::lyapunovValue(T(3), T(4)), T(5.1)));
-  CHECK_THAT(double(auvlos::persistence(true, T(1), T(0.5))), WithinAbs(1.5, 1e-7));
-  CHECK(auvlos::persistence(false, T(1), T(0.5)) == T(0));
+  auvlos::DivergenceLimits<T> lim;
+  lim.max_track_error_m = T(10);
+  lim.track_error_time_s = T(5);
+  // Captured at once (|e| = 2 m), then |e| grows past 10 m and keeps growing: flagged 5 s on.
+  auto t = auvlos::monitorStep(lim, auvlos::DivergenceTimers<T>{}, true, false, T(0), T(2), T(1));
+  CHECK(t.phase == auvlos::MonitorPhase::kTracking);
+  for (int i = 1; i <= 20; ++i) {
+    t = auvlos::monitorStep(lim, t, false, false, T(i), T(2 + i), T(1));  // |e| = 3 .. 22 m
+    CHECK(auvlos::trackErrorFlag(lim, t, T(2 + i)) == (i >= 9 + 5));     // above 10 m from i = 9
+  }
+  // Large but falling: never flagged.
+  t = auvlos::monitorStep(lim, auvlos::DivergenceTimers<T>{}, true, false, T(0), T(2), T(1));
+  t = auvlos::monitorStep(lim, t, false, false, T(0), T(40), T(1));  // a jump past the limit
+  for (int i = 1; i <= 20; ++i) {
+    t = auvlos::monitorStep(lim, t, false, false, T(i), T(40 - i), T(1));
+    CHECK_FALSE(auvlos::trackErrorFlag(lim, t, T(40 - i)));
+  }
 }

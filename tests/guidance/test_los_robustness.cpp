@@ -219,15 +219,21 @@ TEMPLATE_TEST_CASE("changing a parameter changes the output it governs", "[guida
   auvlos::LosParams<T> d = base;
   CHECK_FALSE(flags(d).track_error_exceeded);
   CHECK_FALSE(flags(d).progress_stalled);
+  // Not captured (6.3 m > 5 m): the approach phase checks progress only, over approach_time_s.
   d.divergence.max_track_error_m = T(5);
   d.divergence.track_error_time_s = T(10);
-  CHECK(flags(d).track_error_exceeded);
-  d.divergence.track_error_time_s = T(30);
   CHECK_FALSE(flags(d).track_error_exceeded);
-  d.divergence.progress_time_s = T(10);
+  CHECK(flags(d).monitor_phase == auvlos::MonitorPhase::kApproach);
+  d.divergence.approach_time_s = T(10);
   CHECK(flags(d).progress_stalled);
   d.divergence.min_progress_mps = T(0);
   CHECK_FALSE(flags(d).progress_stalled);
+  // Captured (6.3 m < 10 m): standing still stalls after progress_time_s.
+  d = base;
+  d.divergence.max_track_error_m = T(10);
+  d.divergence.progress_time_s = T(10);
+  CHECK(flags(d).monitor_phase == auvlos::MonitorPhase::kTracking);
+  CHECK(flags(d).progress_stalled);
 }
 
 TEMPLATE_TEST_CASE("outputs stay finite and bounded over random inputs", "[guidance][property]", float, double) {

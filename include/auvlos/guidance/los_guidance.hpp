@@ -17,6 +17,7 @@
 /// ALOS crab estimates) carry over across a switch, since the current they compensate does.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 #include "auvlos/guidance/los_laws.hpp"
@@ -66,8 +67,9 @@ struct LosOutput {
   T integral_v_s{T(0)};          ///< ILOS state z_int (kappa_v z_int is in m) [s]
   bool switched{false};          ///< a waypoint was reached this update (also the last one)
   bool finished{false};          ///< the last waypoint was reached; the final leg is held
-  bool track_error_exceeded{false};  ///< sqrt(y_e^2+z_e^2) above its limit for too long
-  bool progress_stalled{false};      ///< along-track speed below its minimum for too long
+  bool track_error_exceeded{false};  ///< |e| above its limit and not decreasing (monitor.hpp)
+  bool progress_stalled{false};      ///< no progress toward or along the leg (monitor.hpp)
+  MonitorPhase monitor_phase{MonitorPhase::kApproach};  ///< which divergence checks apply
   Status status{Status::kNotInitialized};  ///< kOk, kFinished, or why the output is held
 };
 
@@ -190,13 +192,10 @@ class LosGuidance {
     out.lyapunov = lyapunovValue(err.cross_track_m, err.vertical_track_m);
     out.lyapunov_rate = same_leg ? (out.lyapunov - held_.lyapunov) / dt_s : T(0);
     const DivergenceLimits<T>& lim = params_.divergence;
-    DivergenceTimers<T> timers;
-    timers.track_error_s = persistence(trackErrorAbove(out.lyapunov, lim.max_track_error_m),
-                                       timers_.track_error_s, dt_s);
-    const T progress_mps = (err.along_track_m - held_.along_track_m) / dt_s;
-    timers.stalled_s = (same_leg && !finished)
-                           ? persistence(progress_mps < lim.min_progress_mps, timers_.stalled_s, dt_s)
-                           : (finished ? T(0) : timers_.stalled_s);
+    const T error_m = std::sqrt(T(2) * out.lyapunov);
+    const DivergenceTimers<T> timers =
+        finished ? DivergenceTimers<T>{}
+                 : monitorStep(lim, timers_, !same_leg, switched, err.along_track_m, error_m, dt_s);
 
     out.speed_mps = path_.speedOr(segment + 1, params_.default_speed_mps);
     out.segment = segment;
@@ -212,8 +211,9 @@ class LosGuidance {
     out.integral_v_s = vertical_.integral_s;
     out.switched = switched;
     out.finished = finished;
-    out.track_error_exceeded = timers.track_error_s > lim.track_error_time_s;
-    out.progress_stalled = timers.stalled_s > lim.progress_time_s;
+    out.track_error_exceeded = !finished && trackErrorFlag(lim, timers, error_m);
+    out.progress_stalled = !finished && stallFlag(lim, timers);
+    out.monitor_phase = timers.phase;
     out.status = finished ? Status::kFinished : Status::kOk;
 
     if (!isOutputFinite(out) || !allFinite(horizontal_next.integral_s, horizontal_next.crab_rad,
@@ -251,7 +251,7 @@ class LosGuidance {
     const DivergenceLimits<T>& d = p.divergence;
     if (!allFinite(p.lookahead_h_m, p.lookahead_v_m, p.max_pitch_rad, p.switch_radius_m,
                    p.default_speed_mps, d.max_track_error_m, d.track_error_time_s,
-                   d.min_progress_mps, d.progress_time_s) ||
+                   d.min_progress_mps, d.progress_time_s, d.approach_time_s, d.transient_time_s) ||
         !axisFinite(p.horizontal) || !axisFinite(p.vertical)) {
       return Status::kNonFiniteInput;
     }
@@ -264,7 +264,8 @@ class LosGuidance {
                      (p.switch_radius_m > T(0) &&
                       (shortest_segment_m <= T(0) || p.switch_radius_m < shortest_segment_m))) &&
                     d.max_track_error_m > T(0) && d.track_error_time_s >= T(0) &&
-                    d.min_progress_mps >= T(0) && d.progress_time_s >= T(0);
+                    d.min_progress_mps >= T(0) && d.progress_time_s >= T(0) && d.approach_time_s >= T(0) &&
+                    d.transient_time_s >= T(0);
     return ok ? Status::kOk : Status::kInvalidParameter;
   }
 
@@ -342,7 +343,7 @@ class LosGuidance {
   bool finished_{false};                 ///< last waypoint reached
   LosAxisState<T> horizontal_{};         ///< heading-law state (y_int [s], beta_hat [rad])
   LosAxisState<T> vertical_{};           ///< pitch-law state (z_int [s], alpha_hat [rad])
-  DivergenceTimers<T> timers_{};         ///< divergence persistence timers [s]
+  DivergenceTimers<T> timers_{};         ///< divergence monitor state on the active leg
   bool has_previous_{false};             ///< held_ comes from a valid update
   LosOutput<T> held_{};                  ///< last valid output
 };
