@@ -66,7 +66,7 @@ struct LosOutput {
   T integral_h_s{T(0)};          ///< ILOS state y_int (kappa_h y_int is in m) [s]
   T integral_v_s{T(0)};          ///< ILOS state z_int (kappa_v z_int is in m) [s]
   bool switched{false};          ///< a waypoint was reached this update (also the last one)
-  bool finished{false};          ///< the last waypoint was reached; the final leg is held
+  bool finished{false};          ///< the last waypoint was reached; its depth and the final heading are held, level
   bool track_error_exceeded{false};  ///< |e| above its limit and not decreasing (monitor.hpp)
   bool progress_stalled{false};      ///< no progress toward or along the leg (monitor.hpp)
   MonitorPhase monitor_phase{MonitorPhase::kApproach};  ///< which divergence checks apply
@@ -175,18 +175,22 @@ class LosGuidance {
 
     const T lookahead_v =
         verticalLookahead(params_.vertical_mode, err.cross_track_m, params_.lookahead_v_m);
+    // Past the last waypoint: hold the final heading (LOS on the last leg's horizontal line)
+    // and the final waypoint's depth, level (vertical LOS on the horizontal plane through it),
+    // not the last leg's slope, which would drive the vehicle to the surface or the seabed.
+    const T elevation_rad = finished ? T(0) : leg->angles.elevation_rad;
+    const T vertical_error_m = finished ? pos_ned.z() - leg->end_ned.z() : err.vertical_track_m;
     LosOutput<T> out;
     out.heading_rad = headingCommand(
         leg->angles.azimuth_rad,
         axisCorrection(params_.horizontal, horizontal_, err.cross_track_m, params_.lookahead_h_m));
     out.pitch_rad = pitchCommand(
-        leg->angles.elevation_rad,
-        axisCorrection(params_.vertical, vertical_, err.vertical_track_m, lookahead_v),
+        elevation_rad, axisCorrection(params_.vertical, vertical_, vertical_error_m, lookahead_v),
         params_.max_pitch_rad);
     const LosAxisState<T> horizontal_next =
         advanceAxis(params_.horizontal, horizontal_, err.cross_track_m, params_.lookahead_h_m, dt_s);
     const LosAxisState<T> vertical_next =
-        advanceAxis(params_.vertical, vertical_, err.vertical_track_m, lookahead_v, dt_s);
+        advanceAxis(params_.vertical, vertical_, vertical_error_m, lookahead_v, dt_s);
 
     const bool same_leg = has_previous_ && !switched;
     out.lyapunov = lyapunovValue(err.cross_track_m, err.vertical_track_m);
