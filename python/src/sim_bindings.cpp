@@ -655,7 +655,7 @@ no lines, so a message reads "<dict>: key 'guidance.lookahead_m': must be > 0 (g
   py::class_<PyRunResult>(m, "RunResult", "The outcome of run().")
       .def_readonly("status", &PyRunResult::status,
                     "mission status: completed, time_limit, local_minimum, planner_failed, divergence, "
-                    "plant_singularity, interrupted")
+                    "surfaced, grounded, plant_singularity, plant_non_finite, plant_integrator_failed, interrupted")
       .def_readonly("summary", &PyRunResult::summary,
                     "auvsim's summary.json as a dict (NaN where the JSON has null)")
       .def_readonly("log", &PyRunResult::log,

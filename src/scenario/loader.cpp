@@ -730,6 +730,8 @@ const std::vector<Entry>& schema() {
     t.push_back(number("control.speed.ki_rpm_per_m", "rpm/m", nonNegative(), AUVLOS_REF(mission.control.speed.ki_rpm_per_m),
                        "speed loop integral gain"));
     // current
+    t.push_back(number("environment.seabed_depth_m", "m", nonNegative(), AUVLOS_REF(environment.seabed_depth_m),
+                       "depth of a flat seabed; reaching it ends the run as grounded (0: no seabed)"));
     t.push_back(number("current.speed_mps", "m/s", closed(0, 3), AUVLOS_REF(current.mean_speed_mps),
                        "current speed V_c (mean, with variation)"));
     t.push_back(degrees("current.direction_deg", closed(-360, 360), AUVLOS_REF(current.mean_direction_rad),
@@ -782,7 +784,8 @@ const std::vector<Entry>& schema() {
     // sim
     t.push_back(number("sim.dt_s", "s", closed(1e-4, 1),
                        {AUVLOS_REF(sim.dt_s), AUVLOS_REF(mission.control.heading_lqr.sample_time_s)},
-                       "control and plant step (also the LQR heading design's sample time)"));
+                       "control period; the plant is integrated in sub-steps of at most 0.05 s within it "
+                       "(also the LQR heading design's sample time)"));
     t.push_back(number("sim.t_max_s", "s", openClosed(0, kHuge), AUVLOS_REF(sim.t_max_s), "time limit"));
     t.push_back(number("sim.log_rate_hz", "Hz", positive(), AUVLOS_REF(sim.log_rate_hz),
                        "CSV rows per simulated second (<= 1/dt_s)"));
@@ -892,6 +895,18 @@ void checkWaypoints(const Scenario& s, const Context& ctx) {
   const auto& w = s.waypoints;
   if (w.size() < 2) {
     ctx.failAt("waypoints", "needs at least 2 waypoints (got " + std::to_string(w.size()) + ")");
+  }
+  const double seabed = s.environment.seabed_depth_m;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double z = w[i].pos_ned_m.z();
+    const std::string key = "waypoints[" + std::to_string(i) + "]";
+    if (z < 0.0) {
+      ctx.failAt(key, "z = " + formatNumber(z) + " m is above the sea surface (z is depth, NED): waypoints need z >= 0");
+    }
+    if (seabed > 0.0 && z >= seabed) {
+      ctx.failAt(key, "z = " + formatNumber(z) + " m is at or below the seabed (environment.seabed_depth_m = " +
+                          formatNumber(seabed) + ")");
+    }
   }
   double shortest = std::numeric_limits<double>::infinity();
   std::size_t shortest_at = 1;

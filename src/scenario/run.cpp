@@ -27,6 +27,10 @@ const char* toString(MissionStatus s) noexcept {
     case MissionStatus::kPlannerFailed: return "planner_failed";
     case MissionStatus::kDivergence: return "divergence";
     case MissionStatus::kPlantSingularity: return "plant_singularity";
+    case MissionStatus::kPlantNonFinite: return "plant_non_finite";
+    case MissionStatus::kPlantIntegrator: return "plant_integrator_failed";
+    case MissionStatus::kSurfaced: return "surfaced";
+    case MissionStatus::kGrounded: return "grounded";
     case MissionStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
@@ -188,6 +192,29 @@ class WaypointLedger {
   std::vector<WaypointRecord> records_;
 };
 
+/// The outcome of a plant failure, by its cause.
+MissionStatus plantFailure(PlantStatus p) {
+  switch (p) {
+    case PlantStatus::kPitchSingular: return MissionStatus::kPlantSingularity;
+    case PlantStatus::kIntegratorFailed: return MissionStatus::kPlantIntegrator;
+    default: return MissionStatus::kPlantNonFinite;  // non-finite state (inputs are checked before)
+  }
+}
+
+/// Integrate the plant over one control period in equal sub-steps of at most kMaxPlantStep_s,
+/// the command and the current held over the period.
+PlantStatus stepPlant(Plant& plant, const ActuatorCommand& cmd, const Current& c, double dt_s) {
+  const auto n = static_cast<int>(std::ceil(dt_s / kMaxPlantStep_s - 1e-9));
+  const double h = dt_s / static_cast<double>(std::max(1, n));
+  for (int i = 0; i < std::max(1, n); ++i) {
+    const PlantStatus st = plant.step(cmd, c, h);
+    if (st != PlantStatus::kOk) {
+      return st;
+    }
+  }
+  return PlantStatus::kOk;
+}
+
 }  // namespace
 
 RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& options) {
@@ -313,9 +340,19 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       break;
     }
     const Current c = current.sample(dt);
-    if (plant.step(cmd, c, dt) != PlantStatus::kOk) {
-      status = MissionStatus::kPlantSingularity;
-      sum.sim_time_s = t;
+    const PlantStatus plant_status = stepPlant(plant, cmd, c, dt);
+    const double z_next = plant.state().eta[2];
+    const double seabed = s.environment.seabed_depth_m;
+    const bool surfaced = plant_status == PlantStatus::kOk && z_next < 0.0;
+    const bool grounded = plant_status == PlantStatus::kOk && seabed > 0.0 && z_next >= seabed;
+    if (plant_status != PlantStatus::kOk || surfaced || grounded) {
+      // The plant has no free surface or seabed: a run ends where the hull's centre would leave
+      // the water (the fins and the propeller then lose their effect, buoyancy is lost) or
+      // touch the bottom; these are the mission's outcomes, reported at that tick.
+      status = plant_status != PlantStatus::kOk ? plantFailure(plant_status)
+               : surfaced                        ? MissionStatus::kSurfaced
+                                                 : MissionStatus::kGrounded;
+      sum.sim_time_s = plant_status == PlantStatus::kOk ? t + dt : t;
       if (waypoint_run) {
         ledger.fill(sum);
       }

@@ -6,7 +6,8 @@
 /// one `auvlos::Mission` (navigation check, LOS guidance on the waypoints -- planned once at
 /// the start for a `planner` scenario -- or the line/orbit vector field, then the Autopilot)
 /// -> actuator commands held over the step -> plant step (RK4 or dopri5) with the current of
-/// that step. The Mission is set up by `setUpMission` (mission_setup.hpp), as the loader's
+/// that step, in sub-steps of at most kMaxPlantStep_s (the control period sim.dt_s may be
+/// longer: RK4 on the 0.1 s fin lag is unstable above 2.785 x 0.1 s = 0.28 s). The Mission is set up by `setUpMission` (mission_setup.hpp), as the loader's
 /// validation and the replay tool set theirs up.
 #pragma once
 
@@ -21,6 +22,12 @@
 
 namespace auvlos::sim {
 
+/// Longest plant integration step [s]. RK4 on a first-order lag of time constant tau is stable
+/// for h < 2.785 tau (its stability interval on the real axis); the fastest state is the fin
+/// lag, tau = 0.1 s (remus100.hpp), so 0.05 s keeps h / tau = 0.5, well inside, also for the
+/// yaw mode (T_yaw = 1 s, remus100.md).
+inline constexpr double kMaxPlantStep_s = 0.05;
+
 /// How a run ended.
 enum class MissionStatus : std::uint8_t {
   kCompleted,         ///< last waypoint reached / path length flown
@@ -28,7 +35,11 @@ enum class MissionStatus : std::uint8_t {
   kLocalMinimum,      ///< the planner stopped in a potential-field local minimum
   kPlannerFailed,     ///< the planner failed otherwise (no progress, capacity, bad start)
   kDivergence,        ///< the guidance divergence monitor fired
-  kPlantSingularity,  ///< the plant refused a step (pitch singularity, non-finite state)
+  kPlantSingularity,  ///< the plant refused a step: pitch reached its singular limit (Euler angles)
+  kPlantNonFinite,    ///< the plant refused a step: its state would have become non-finite
+  kPlantIntegrator,   ///< the plant refused a step: the adaptive integrator gave up (step underflow)
+  kSurfaced,          ///< the hull's centre reached the free surface z = 0 (out of the water)
+  kGrounded,          ///< the vehicle reached the seabed (environment.seabed_depth_m)
   kInterrupted,       ///< stopped from outside (RunOptions::stop)
 };
 

@@ -97,6 +97,11 @@ struct SimConfig {
   std::uint32_t seed{1};           ///< RNG seed (current variation)
 };
 
+/// The water the vehicle flies in: the free surface is z = 0 (NED, z down); a seabed is optional.
+struct EnvironmentConfig {
+  double seabed_depth_m{0.0};  ///< depth of a flat seabed, > 0; 0 = no seabed [m]
+};
+
 struct OutputsConfig {
   std::string dir;           ///< output folder; empty = out/<scenario name>
   bool csv{true};            ///< write log.csv
@@ -123,6 +128,7 @@ struct Scenario {
   double capture_m{2.0};                     ///< `guidance.capture_m`: |y_e|, |z_e| below this count as captured [m]
   CurrentModelParams current{};             ///< mean current and its variation (seed: sim.seed)
   NavigationConfig navigation{};             ///< navigation noise and faults (the health check: mission.navigation)
+  EnvironmentConfig environment{};
   SimConfig sim{};
   OutputsConfig outputs{};
 };
