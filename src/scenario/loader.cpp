@@ -644,7 +644,8 @@ const std::vector<Entry>& schema() {
                                    "waypoint switching: along-track fraction p* >= 1, remaining along-track "
                                    "distance <= R, or sphere of radius R"));
     t.push_back(number("guidance.acceptance_radius_m", "m", positive(), AUVLOS_REF(mission.guidance.switch_radius_m),
-                       "acceptance radius R (radius/sphere); must be shorter than every segment"));
+                       "acceptance radius R: a waypoint is reached when the vehicle comes within R of it (3-D), "
+                       "else passed; the radius/sphere rules switch at R (then shorter than every segment)"));
     t.push_back(number("guidance.integral_gain_mps", "m/s", nonNegative(),
                        {AUVLOS_REF(mission.guidance.horizontal.integral_gain), AUVLOS_REF(mission.guidance.vertical.integral_gain)},
                        "ILOS integral gain kappa (both axes)"));
@@ -659,14 +660,23 @@ const std::vector<Entry>& schema() {
                        "|y_e| and |z_e| below this count as captured (summary statistics start there)"));
     t.push_back(number("guidance.monitor.max_track_error_m", "m", positive(),
                        AUVLOS_REF(mission.guidance.divergence.max_track_error_m),
-                       "divergence: sqrt(y_e^2 + z_e^2) above this for track_error_time_s"));
+                       "divergence: capture bound on |e| = sqrt(y_e^2 + z_e^2); once captured, |e| above this "
+                       "and not decreased over track_error_time_s is divergence"));
     t.push_back(number("guidance.monitor.track_error_time_s", "s", nonNegative(),
-                       AUVLOS_REF(mission.guidance.divergence.track_error_time_s), "divergence: persistence of the track error"));
+                       AUVLOS_REF(mission.guidance.divergence.track_error_time_s),
+                       "divergence: window over which a large |e| must decrease"));
     t.push_back(number("guidance.monitor.min_progress_mps", "m/s", nonNegative(),
                        AUVLOS_REF(mission.guidance.divergence.min_progress_mps),
-                       "divergence: along-track speed below this for progress_time_s"));
+                       "divergence: least mean gain of x_e - |e| (advance along or closing on the leg) over a window"));
     t.push_back(number("guidance.monitor.progress_time_s", "s", nonNegative(),
-                       AUVLOS_REF(mission.guidance.divergence.progress_time_s), "divergence: persistence of a stall"));
+                       AUVLOS_REF(mission.guidance.divergence.progress_time_s),
+                       "divergence: progress window once the leg is captured"));
+    t.push_back(number("guidance.monitor.approach_time_s", "s", nonNegative(),
+                       AUVLOS_REF(mission.guidance.divergence.approach_time_s),
+                       "divergence: progress window before capture and after a switch (a 180 deg turn-around fits)"));
+    t.push_back(number("guidance.monitor.transient_time_s", "s", nonNegative(),
+                       AUVLOS_REF(mission.guidance.divergence.transient_time_s),
+                       "divergence: post-switch transient, progress checked only (a U-turn at 3 deg/s fits)"));
     // control
     t.push_back(choice<VerticalControl>("control.vertical", AUVLOS_REF(mission.control.vertical),
                                         "vertical loop: pitch command from guidance, or depth hold on the "
@@ -720,6 +730,8 @@ const std::vector<Entry>& schema() {
     t.push_back(number("control.speed.ki_rpm_per_m", "rpm/m", nonNegative(), AUVLOS_REF(mission.control.speed.ki_rpm_per_m),
                        "speed loop integral gain"));
     // current
+    t.push_back(number("environment.seabed_depth_m", "m", nonNegative(), AUVLOS_REF(environment.seabed_depth_m),
+                       "depth of a flat seabed; reaching it ends the run as grounded (0: no seabed)"));
     t.push_back(number("current.speed_mps", "m/s", closed(0, 3), AUVLOS_REF(current.mean_speed_mps),
                        "current speed V_c (mean, with variation)"));
     t.push_back(degrees("current.direction_deg", closed(-360, 360), AUVLOS_REF(current.mean_direction_rad),
@@ -772,7 +784,8 @@ const std::vector<Entry>& schema() {
     // sim
     t.push_back(number("sim.dt_s", "s", closed(1e-4, 1),
                        {AUVLOS_REF(sim.dt_s), AUVLOS_REF(mission.control.heading_lqr.sample_time_s)},
-                       "control and plant step (also the LQR heading design's sample time)"));
+                       "control period; the plant is integrated in sub-steps of at most 0.05 s within it "
+                       "(also the LQR heading design's sample time)"));
     t.push_back(number("sim.t_max_s", "s", openClosed(0, kHuge), AUVLOS_REF(sim.t_max_s), "time limit"));
     t.push_back(number("sim.log_rate_hz", "Hz", positive(), AUVLOS_REF(sim.log_rate_hz),
                        "CSV rows per simulated second (<= 1/dt_s)"));
@@ -882,6 +895,18 @@ void checkWaypoints(const Scenario& s, const Context& ctx) {
   const auto& w = s.waypoints;
   if (w.size() < 2) {
     ctx.failAt("waypoints", "needs at least 2 waypoints (got " + std::to_string(w.size()) + ")");
+  }
+  const double seabed = s.environment.seabed_depth_m;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double z = w[i].pos_ned_m.z();
+    const std::string key = "waypoints[" + std::to_string(i) + "]";
+    if (z < 0.0) {
+      ctx.failAt(key, "z = " + formatNumber(z) + " m is above the sea surface (z is depth, NED): waypoints need z >= 0");
+    }
+    if (seabed > 0.0 && z >= seabed) {
+      ctx.failAt(key, "z = " + formatNumber(z) + " m is at or below the seabed (environment.seabed_depth_m = " +
+                          formatNumber(seabed) + ")");
+    }
   }
   double shortest = std::numeric_limits<double>::infinity();
   std::size_t shortest_at = 1;

@@ -3,7 +3,9 @@
 #include "auvlos/sim/scenario/run.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -25,6 +27,10 @@ const char* toString(MissionStatus s) noexcept {
     case MissionStatus::kPlannerFailed: return "planner_failed";
     case MissionStatus::kDivergence: return "divergence";
     case MissionStatus::kPlantSingularity: return "plant_singularity";
+    case MissionStatus::kPlantNonFinite: return "plant_non_finite";
+    case MissionStatus::kPlantIntegrator: return "plant_integrator_failed";
+    case MissionStatus::kSurfaced: return "surfaced";
+    case MissionStatus::kGrounded: return "grounded";
     case MissionStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
@@ -123,6 +129,92 @@ TickSample sampleOf(double t_s, const PlantState& x, const NavState<double>& nav
   return smp;
 }
 
+/// The per-waypoint records of a waypoint run: the closest 3-D approach to the active target,
+/// one record when the guidance moves on from it (switch or finish). Counted once per leg, so
+/// several switches in quick succession each leave their own record and none goes unnoticed.
+class WaypointLedger {
+ public:
+  WaypointLedger(const Path& path, double acceptance_radius_m) : path_(path), radius_m_(acceptance_radius_m) {}
+
+  /// One tick: `pos` flown to the target of `segment_before` (the active leg before the tick's
+  /// update), then the tick's `segment_after` and `finished`.
+  void tick(double t_s, const Vec3<double>& pos, int segment_before, int segment_after, bool finished) {
+    if (path_.size() < 2 || done_) {
+      return;
+    }
+    approach(pos, static_cast<std::size_t>(segment_before) + 1);
+    if (segment_after != segment_before || finished) {
+      record(t_s, static_cast<std::size_t>(segment_before) + 1);
+    }
+    for (int k = segment_before + 1; k < segment_after; ++k) {  // never: the core switches one leg a tick
+      record(t_s, static_cast<std::size_t>(k) + 1);
+    }
+    done_ = finished;
+    if (!finished) {
+      approach(pos, static_cast<std::size_t>(segment_after) + 1);
+    }
+  }
+
+  void fill(Summary& sum) const {
+    sum.waypoints = records_;
+    sum.waypoints_reached = 0;
+    sum.waypoints_passed = 0;
+    for (const WaypointRecord& r : records_) {
+      sum.waypoints_reached += r.reached ? 1 : 0;
+      sum.waypoints_passed += r.reached ? 0 : 1;
+      sum.worst_miss_m = std::isnan(sum.worst_miss_m) ? r.closest_m : std::max(sum.worst_miss_m, r.closest_m);
+    }
+  }
+
+ private:
+  void approach(const Vec3<double>& pos, std::size_t target) {
+    if (target < path_.size()) {
+      closest_m_ = std::min(closest_m_, (pos - path_.position(target)).norm());
+    }
+  }
+  void record(double t_s, std::size_t target) {
+    if (target >= path_.size()) {
+      return;
+    }
+    WaypointRecord r;
+    r.index = static_cast<int>(target);
+    r.time_s = t_s;
+    r.closest_m = closest_m_;
+    r.reached = closest_m_ <= radius_m_;
+    records_.push_back(r);
+    closest_m_ = std::numeric_limits<double>::infinity();
+  }
+
+  const Path& path_;
+  double radius_m_;                 ///< acceptance radius [m]
+  double closest_m_{std::numeric_limits<double>::infinity()};  ///< closest approach to the target [m]
+  bool done_{false};                ///< the last waypoint is recorded
+  std::vector<WaypointRecord> records_;
+};
+
+/// The outcome of a plant failure, by its cause.
+MissionStatus plantFailure(PlantStatus p) {
+  switch (p) {
+    case PlantStatus::kPitchSingular: return MissionStatus::kPlantSingularity;
+    case PlantStatus::kIntegratorFailed: return MissionStatus::kPlantIntegrator;
+    default: return MissionStatus::kPlantNonFinite;  // non-finite state (inputs are checked before)
+  }
+}
+
+/// Integrate the plant over one control period in equal sub-steps of at most kMaxPlantStep_s,
+/// the command and the current held over the period.
+PlantStatus stepPlant(Plant& plant, const ActuatorCommand& cmd, const Current& c, double dt_s) {
+  const auto n = static_cast<int>(std::ceil(dt_s / kMaxPlantStep_s - 1e-9));
+  const double h = dt_s / static_cast<double>(std::max(1, n));
+  for (int i = 0; i < std::max(1, n); ++i) {
+    const PlantStatus st = plant.step(cmd, c, h);
+    if (st != PlantStatus::kOk) {
+      return st;
+    }
+  }
+  return PlantStatus::kOk;
+}
+
 }  // namespace
 
 RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& options) {
@@ -177,7 +269,8 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   TrackStats vertical;
   double flown_m = 0.0;
   MissionStatus status = MissionStatus::kTimeLimit;
-  int switches = 0;
+  WaypointLedger ledger(path, s.mission.guidance.switch_radius_m);
+  const bool waypoint_run = s.path_source != PathSource::kPathField;
   int last_segment = 0;
   bool leg_captured = false;
   long k = 0;
@@ -195,7 +288,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const int segment = static_cast<int>(out.guidance.segment);
     const bool finished = out.guidance.finished;
     const bool switched = segment != last_segment;
-    switches += switched ? 1 : 0;
+    if (waypoint_run) {
+      ledger.tick(t, pos, last_segment, segment, finished);
+    }
     last_segment = segment;
     const double y_e = out.guidance.cross_track_m;
     const double z_e = out.guidance.vertical_track_m;
@@ -232,7 +327,11 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     }
     if (last) {
       sum.sim_time_s = t;
-      sum.waypoints_reached = switches + (finished && s.path_source != PathSource::kPathField ? 1 : 0);
+      if (waypoint_run) {
+        ledger.fill(sum);
+      } else {
+        sum.waypoints_reached = finished ? 1 : 0;
+      }
       if (s.path_source == PathSource::kPathField) {
         sum.final_position_error_m = std::hypot(y_e, z_e);
       } else {
@@ -241,10 +340,22 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       break;
     }
     const Current c = current.sample(dt);
-    if (plant.step(cmd, c, dt) != PlantStatus::kOk) {
-      status = MissionStatus::kPlantSingularity;
-      sum.sim_time_s = t;
-      sum.waypoints_reached = switches;
+    const PlantStatus plant_status = stepPlant(plant, cmd, c, dt);
+    const double z_next = plant.state().eta[2];
+    const double seabed = s.environment.seabed_depth_m;
+    const bool surfaced = plant_status == PlantStatus::kOk && z_next < 0.0;
+    const bool grounded = plant_status == PlantStatus::kOk && seabed > 0.0 && z_next >= seabed;
+    if (plant_status != PlantStatus::kOk || surfaced || grounded) {
+      // The plant has no free surface or seabed: a run ends where the hull's centre would leave
+      // the water (the fins and the propeller then lose their effect, buoyancy is lost) or
+      // touch the bottom; these are the mission's outcomes, reported at that tick.
+      status = plant_status != PlantStatus::kOk ? plantFailure(plant_status)
+               : surfaced                        ? MissionStatus::kSurfaced
+                                                 : MissionStatus::kGrounded;
+      sum.sim_time_s = plant_status == PlantStatus::kOk ? t + dt : t;
+      if (waypoint_run) {
+        ledger.fill(sum);
+      }
       sum.final_position_error_m = path.size() > 0 ? (pos - path.position(path.size() - 1)).norm() : std::hypot(y_e, z_e);
       break;
     }
