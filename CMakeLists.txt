@@ -18,7 +18,14 @@ option(AUVLOS_BUILD_SIM "Build the simulator library auvlos::sim (host only)" ${
 option(AUVLOS_BUILD_TESTS "Build the test suite" ${AUVLOS_HOST_DEFAULT})
 option(AUVLOS_BUILD_APPS "Build auvsim and the other apps" ${AUVLOS_HOST_DEFAULT})
 option(AUVLOS_BUILD_BENCHMARKS "Build the Google Benchmark app" ${AUVLOS_HOST_DEFAULT})
-option(AUVLOS_BUILD_FIRMWARE "Build the Cortex-M firmware images (cross builds)" ${CMAKE_CROSSCOMPILING})
+# The firmware images need one of auvlos's own toolchain files (cmake/toolchains): a parent
+# project cross-compiling with its own toolchain gets the core and auvlos::c only.
+if(CMAKE_CROSSCOMPILING AND AUVLOS_TOP_LEVEL)
+  set(AUVLOS_FIRMWARE_DEFAULT ON)
+else()
+  set(AUVLOS_FIRMWARE_DEFAULT OFF)
+endif()
+option(AUVLOS_BUILD_FIRMWARE "Build the Cortex-M firmware images (cross builds with cmake/toolchains)" ${AUVLOS_FIRMWARE_DEFAULT})
 option(AUVLOS_BUILD_PYTHON "Build the Python module auvlos (python/; needs auvlos::sim and pybind11)" ${AUVLOS_HOST_DEFAULT})
 option(AUVLOS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(AUVLOS_HEADER_CHECK "With the tests: compile every public header on its own" ON)
@@ -53,14 +60,13 @@ target_include_directories(auvlos_core INTERFACE
 target_link_libraries(auvlos_core INTERFACE Eigen3::Eigen)
 
 # --- auvlos::c: the C API (include/auvlos/auvlos.h), a small static library over the core ---
-# Built in every build, host and cross. auvlos_real_t is float with AUVLOS_C_FLOAT (default
-# on for a float firmware target), double otherwise; the choice is a PUBLIC definition, so
-# every user of auvlos::c compiles with the library's scalar.
-if(AUVLOS_FW_SCALAR STREQUAL "float")
-  set(AUVLOS_C_FLOAT_DEFAULT ON)
-else()
-  set(AUVLOS_C_FLOAT_DEFAULT OFF)
-endif()
+# Built in every build, host and cross. auvlos_real_t is float with AUVLOS_C_FLOAT, double
+# otherwise; the choice is a PUBLIC definition, so every user of auvlos::c compiles with the
+# library's scalar. The default is float where the target's FPU is single precision only
+# (Cortex-M4F, M33: __ARM_FP has the single- but not the double-precision bit), so no double
+# arithmetic is emulated in software; double elsewhere (host, double-precision FPUs, no FPU).
+include(AuvlosCScalar)
+auvlos_single_precision_fpu(AUVLOS_C_FLOAT_DEFAULT)
 option(AUVLOS_C_FLOAT "auvlos::c uses float as auvlos_real_t (else double)" ${AUVLOS_C_FLOAT_DEFAULT})
 add_library(auvlos_c STATIC src/capi/auvlos_capi.cpp)
 add_library(auvlos::c ALIAS auvlos_c)
@@ -70,6 +76,11 @@ target_include_directories(auvlos_c PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(auvlos_c PRIVATE auvlos::core)
 target_compile_options(auvlos_c PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
+# The library calls sin, atan2, tanh...: libm is in its link interface, so a pure-C program
+# linking auvlos::c (built or installed) links.
+if(NOT MSVC)
+  target_link_libraries(auvlos_c PRIVATE m)
+endif()
 if(AUVLOS_C_FLOAT)
   target_compile_definitions(auvlos_c PUBLIC AUVLOS_C_USE_FLOAT)
 endif()

@@ -3,6 +3,22 @@
 if(TARGET auvlos::sim AND AUVLOS_BUILD_APPS)
   find_package(CLI11 2.1 REQUIRED)
 endif()
+# auvlos_tool(TARGET [SCRIPTS script.py...]): a user-facing tool, installed into bin/ (see
+# cmake/AuvlosInstall.cmake) with its plot scripts in share/auvlos/. The build copies the
+# scripts beside the tool, so the tool finds them relative to itself in both trees
+# (apps/common/plot_script.hpp).
+function(auvlos_tool target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SCRIPTS")
+  set_property(GLOBAL APPEND PROPERTY AUVLOS_TOOLS ${target})
+  foreach(script IN LISTS arg_SCRIPTS)
+    set(src ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+    add_custom_command(TARGET ${target} POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} $<TARGET_FILE_DIR:${target}>/${script}
+                       VERBATIM)
+    set_property(GLOBAL APPEND PROPERTY AUVLOS_TOOL_SCRIPTS ${src})
+  endforeach()
+endfunction()
+
 file(GLOB AUVLOS_APP_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS AUVLOS_APP_DIRS)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

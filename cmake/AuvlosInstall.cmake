@@ -44,6 +44,15 @@ if(TARGET auvlos_sim)
           COMPONENT auvlos_sim)
 endif()
 
+# --- tools: auvsim, auvcampaign, auvreplay, auvfields in bin/, their plot scripts in ---------
+# share/auvlos/, where an installed tool looks for them (apps/common/plot_script.hpp).
+get_property(auvlos_tools GLOBAL PROPERTY AUVLOS_TOOLS)
+get_property(auvlos_tool_scripts GLOBAL PROPERTY AUVLOS_TOOL_SCRIPTS)
+if(auvlos_tools)
+  install(TARGETS ${auvlos_tools} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT auvlos_tools)
+  install(PROGRAMS ${auvlos_tool_scripts} DESTINATION "${CMAKE_INSTALL_DATADIR}/auvlos" COMPONENT auvlos_tools)
+endif()
+
 # --- package files ---------------------------------------------------------------------------
 configure_package_config_file(
   "${PROJECT_SOURCE_DIR}/cmake/auvlosConfig.cmake.in"

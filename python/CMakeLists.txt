@@ -71,6 +71,7 @@ print(p[len('local/'):] if g() == 'posix_local' and p.startswith('local/') else 
 endif()
 set(AUVLOS_PYTHON_INSTALL_DIR "${auvlos_py_platlib}" CACHE STRING
     "Install folder of the Python module, relative to CMAKE_INSTALL_PREFIX (or absolute)")
-install(TARGETS auvlos_python LIBRARY DESTINATION "${AUVLOS_PYTHON_INSTALL_DIR}" COMPONENT python)
+# OPTIONAL: an install after a build of the tools only (cmake/demo.sh) leaves the module out.
+install(TARGETS auvlos_python LIBRARY DESTINATION "${AUVLOS_PYTHON_INSTALL_DIR}" COMPONENT python OPTIONAL)
 install(FILES auvlos.pyi DESTINATION "${AUVLOS_PYTHON_INSTALL_DIR}" COMPONENT python)
 

@@ -9,6 +9,7 @@ list(FILTER AUVLOS_SIM_SOURCES EXCLUDE REGEX "/capi/")  # the C API is auvlos::c
 add_library(auvlos_sim STATIC ${AUVLOS_SIM_SOURCES})
 target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_features(auvlos_sim PUBLIC cxx_std_17)
+set_property(SOURCE log/version.cpp APPEND PROPERTY COMPILE_DEFINITIONS AUVLOS_VERSION="${PROJECT_VERSION}")
 auvlos_set_warnings(auvlos_sim)
 if(AUVLOS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Coverage feedback for the scenario-loader fuzzer (tests/fuzz): the loader is compiled here.

@@ -8,12 +8,12 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "../common/cli_parse.hpp"
+#include "../common/plot_script.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
@@ -33,16 +33,19 @@ volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM, read by the lo
 void onSignal(int) { g_stop = 1; }
 
 constexpr const char* kTool = "auvsim";
-constexpr const char* kPython = "/usr/bin/python3";
 
 const char* const kFooter = R"(exit codes: 0 mission completed; 1 mission failed (time limit, local minimum,
 divergence, plant singularity, planner failure, interrupted); 2 bad input
 (scenario or command line; no output file is created or modified); 3 the output
 could not be written (folder not creatable, in use by another run, disk full).
 
+files: <out>/scenario.json (the resolved scenario, written when the run starts),
+<out>/log.csv, <out>/summary.json.
+
 plots: after a run with outputs.plots true, auvsim starts
-  /usr/bin/python3 <source>/apps/auvsim/plot_run.py <out>
-(no shell) if that script exists; otherwise it skips with a note.
+  /usr/bin/python3 plot_run.py <out>
+(no shell), the script beside auvsim in a build tree or in <prefix>/share/auvlos/
+of an installed auvsim; without one it skips with a note.
 )";
 
 struct Options {
@@ -60,7 +63,7 @@ Options parseArgs(int argc, char** argv) {
   Options o;
   CLI::App app{"Fly a scenario (docs/scenario-format.md) through the REMUS 100 closed loop:\n"
                "LOS guidance or a vector field, SMC/LQR autopilot, 6-DOF plant.\n"
-               "Writes <out>/log.csv and <out>/summary.json and prints the summary.",
+               "Writes <out>/scenario.json, <out>/log.csv and <out>/summary.json and prints the summary.",
                kTool};
   app.add_option("SCENARIO.yaml", o.scenario, "the scenario file")->required();
   app.add_option("--set", o.overrides,
@@ -87,10 +90,26 @@ Options parseArgs(int argc, char** argv) {
   return o;
 }
 
-/// Streams the samples into the CSV log; commits it only when the run ended normally.
-class CsvObserver : public sim::Observer {
+/// Writes the resolved scenario when the run starts (with the planned waypoints) and streams
+/// the samples into the CSV log, which it commits only when the run ended normally.
+class RunFilesObserver : public sim::Observer {
  public:
-  explicit CsvObserver(std::unique_ptr<sim::CsvLog> log) : log_(std::move(log)) {}
+  RunFilesObserver(std::string scenario_json, std::unique_ptr<sim::CsvLog> log)
+      : scenario_json_(std::move(scenario_json)), log_(std::move(log)) {}
+  void onStart(const sim::RunStart& start) override {
+    if (scenario_json_.empty()) {
+      return;
+    }
+    try {
+      sim::AtomicFile file(scenario_json_);
+      file.stream() << sim::resolvedScenarioJson(*start.scenario, start.path_ned_m);
+      file.commit();
+    } catch (const sim::OutputError& e) {
+      error_ = e.what();
+    }
+  }
+  /// Why scenario.json could not be written; empty when it was (or was not asked for).
+  const std::string& error() const { return error_; }
   void onSample(const sim::TickSample& s) override {
     if (log_) {
       log_->write(s);
@@ -103,25 +122,10 @@ class CsvObserver : public sim::Observer {
   }
 
  private:
+  std::string scenario_json_;
+  std::string error_;
   std::unique_ptr<sim::CsvLog> log_;
 };
-
-/// The plot script, started with an argument vector: nothing in the folder name is parsed.
-void runPlotHook(const std::string& out_dir, bool quiet) {
-  const std::string script = AUVSIM_PLOT_SCRIPT;
-  struct stat st {};
-  if (::stat(script.c_str(), &st) != 0 || ::stat(kPython, &st) != 0) {
-    if (!quiet) {
-      std::cout << "plots           skipped (no /usr/bin/python3 or apps/auvsim/plot_run.py)\n";
-    }
-    return;
-  }
-  // A folder named like an option reaches the script as a path.
-  const std::string folder = out_dir[0] == '-' ? "./" + out_dir : out_dir;
-  if (sim::runProgram({kPython, script, folder}) != 0) {
-    sim::printError(kTool, "the plot script failed (the log and summary are complete)");
-  }
-}
 
 int run(int argc, char** argv) {
   const Options opt = parseArgs(argc, argv);
@@ -161,7 +165,7 @@ int run(int argc, char** argv) {
     sim::printError(kTool, e.what());
     return sim::kExitOutputError;
   }
-  CsvObserver observer(std::move(log));
+  RunFilesObserver observer(lock ? out_dir + "/scenario.json" : std::string(), std::move(log));
   sim::RunOptions run_options;
   run_options.stop = &g_stop;
   sim::RunResult result;
@@ -170,6 +174,10 @@ int run(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     sim::printError("", opt.scenario + ": " + e.what());
     return sim::kExitBadInput;
+  }
+  if (!observer.error().empty()) {
+    sim::printError(kTool, observer.error());
+    return sim::kExitOutputError;
   }
   if (result.status == sim::MissionStatus::kInterrupted) {
     sim::printError(kTool, "interrupted; no log written");
@@ -193,7 +201,7 @@ int run(int argc, char** argv) {
     }
   }
   if (!opt.no_plots && scenario.outputs.plots && csv) {
-    runPlotHook(out_dir, opt.quiet);
+    auvlos::apps::runPlotScript(kTool, "plot_run.py", out_dir, opt.quiet, "the log and summary are");
   }
   return result.summary.exit_code;
 }

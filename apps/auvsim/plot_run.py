@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Draw the PNG figures of one auvsim run from its CSV log, summary and scenario.
+"""Draw the PNG figures of one auvsim run from its CSV log, summary and resolved scenario.
 
 Usage (Debian's interpreter, it has matplotlib):
   /usr/bin/python3 apps/auvsim/plot_run.py OUT_DIR
   /usr/bin/python3 apps/auvsim/plot_run.py --csv LOG.csv [--summary SUMMARY.json]
-                                           [--scenario SCENARIO.yaml|.json] --out DIR
+                                           [--scenario SCENARIO.json] --out DIR
 
 See --help for the inputs and how they default. Frames and units: NED, x north, y east,
 z down = depth [m]; angles are drawn in degrees. Exit codes: 0 written; 2 missing or garbled
@@ -23,22 +23,16 @@ EXIT_NO_MATPLOTLIB = 3
 
 HELP_EPILOG = """inputs:
   OUT_DIR           a run's output folder: --csv defaults to OUT_DIR/log.csv, --summary to
-                    OUT_DIR/summary.json (optional), --scenario to OUT_DIR/scenario.json or
-                    OUT_DIR/scenario.yaml when one exists, --out to OUT_DIR.
+                    OUT_DIR/summary.json (optional), --scenario to OUT_DIR/scenario.json,
+                    --out to OUT_DIR.
   --csv             the log written by auvsim (columns as in auvlos/sim/log/csv_log.hpp:
                     t_s, x_m, y_m, z_m, ..., segment, x_e_m, y_e_m, z_e_m, V_e_m2, status).
   --summary         summary.json (scenario name, status, capture time, track RMS).
-  --scenario        the waypoints and switching rule, in the scenario format
-                    (docs/scenario-format.md): a YAML scenario, or the same keys as JSON
-                    (a resolved dump, e.g. with the planner's waypoints):
-                      {"waypoints": [[x, y, z], ...],
-                       "guidance": {"switching": "sphere", "acceptance_radius_m": 5},
-                       "planner": {"goal_ned_m": [x, y, z], "obstacles": [...]},
-                       "path_field": {...}, "vehicle": {"rudder_limit_deg": 15, ...}}
-                    Without one, the summary's scenario name is looked up as
-                    scenarios/<name>.yaml of this source tree (a note says so; --set
-                    overrides of the run are then not seen); failing that the figures
-                    are drawn without waypoints.
+  --scenario        the resolved scenario auvsim wrote when the run started
+                    (scenario.json: every key as flown, after --set and with the
+                    defaults, and path_ned_m, the waypoints flown -- the planned ones
+                    for a planner scenario). Nothing else is read: no scenario YAML.
+                    Without one the figures are drawn without the path (a note says so).
 
 figures (in --out): plan.png, depth.png, track_errors.png, attitude.png, actuators.png,
 lyapunov.png, overview.png.
@@ -143,34 +137,22 @@ def read_summary(path, required):
     return summary
 
 
-def load_tree(path):
-    """A YAML or JSON scenario file as a dict (JSON is read as YAML when PyYAML is there)."""
+def load_resolved(path):
+    """scenario.json of a run (auvsim writes it): {"auvlos_version", "scenario": {...}, "path_ned_m"}."""
     try:
         with open(path, encoding="utf-8") as f:
-            text = f.read()
+            doc = json.load(f)
     except OSError as exc:
         raise InputError(f"cannot read {path}: {exc.strerror}") from None
     except UnicodeDecodeError:
         raise InputError(f"{path}: not a text file") from None
-    if path.endswith(".json"):
-        try:
-            tree = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise InputError(f"{path}:{exc.lineno}: not JSON ({exc.msg})") from None
-    else:
-        try:
-            import yaml
-        except ImportError:
-            raise InputError(f"{path}: reading YAML needs PyYAML (python3-yaml); pass a .json scenario") from None
-        try:
-            tree = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            mark = getattr(exc, "problem_mark", None)
-            where = f":{mark.line + 1}" if mark is not None else ""
-            raise InputError(f"{path}{where}: not YAML ({getattr(exc, 'problem', exc)})") from None
-    if not isinstance(tree, dict):
-        raise InputError(f"{path}: the scenario is not a map of sections")
-    return tree
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{path}:{exc.lineno}: not JSON ({exc.msg})") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("scenario"), dict):
+        raise InputError(f"{path}: not a resolved scenario of auvsim (no 'scenario' map)")
+    if not isinstance(doc.get("path_ned_m", []), list):
+        raise InputError(f"{path}: 'path_ned_m' must be a list")
+    return doc
 
 
 def xyz(value, path, key):
@@ -204,13 +186,10 @@ def read_scenario(path):
           "path_field": None, "source": path}
     if path is None:
         return sc
-    tree = load_tree(path)
-    wps = tree.get("waypoints") or []
-    if not isinstance(wps, list):
-        raise InputError(f"{path}: 'waypoints' must be a list")
-    for k, w in enumerate(wps):
-        pos = w.get("pos") if isinstance(w, dict) else w
-        sc["waypoints"].append(xyz(pos, path, f"waypoints[{k}]"))
+    doc = load_resolved(path)
+    tree = doc["scenario"]
+    for k, p in enumerate(doc.get("path_ned_m", [])):
+        sc["waypoints"].append(xyz(p, path, f"path_ned_m[{k}]"))
     guidance = section(tree, "guidance", path)
     sc["switching"] = str(guidance.get("switching", "along_track"))
     if sc["switching"] in ("radius", "sphere"):
@@ -239,23 +218,15 @@ def read_scenario(path):
     return sc
 
 
-def find_scenario(args, run_dir, summary):
-    """The scenario file to use, and a note when it was guessed."""
+def find_scenario(args, run_dir):
+    """The resolved scenario to use, and a note when there is none."""
     if args.scenario:
         return args.scenario, None
     if run_dir:
-        for name in ("scenario.json", "scenario.yaml"):
-            candidate = os.path.join(run_dir, name)
-            if os.path.exists(candidate):
-                return candidate, None
-    name = summary.get("scenario")
-    if isinstance(name, str) and name and os.sep not in name:
-        repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-        candidate = os.path.join(repo, "scenarios", name + ".yaml")
+        candidate = os.path.join(run_dir, "scenario.json")
         if os.path.exists(candidate):
-            return candidate, (f"waypoints from scenarios/{name}.yaml (no --scenario and no scenario.json in the run "
-                               "folder; --set overrides of the run are not seen)")
-    return None, "no scenario found: figures without waypoints (pass --scenario)"
+            return candidate, None
+    return None, "no scenario.json in the run folder: figures without the path (pass --scenario)"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -439,7 +410,7 @@ def fig_plan(log, sc, summary, out_dir):
                 "radius": "remaining along-track distance <= R", "sphere": "sphere of radius R"}
         extra = f"\nwaypoint switching: {rule.get(sc['switching'], sc['switching'])}"
     elif sc["goal"] is not None:
-        extra = "\nplanned waypoints not in the inputs (a scenario.json with them draws them)"
+        extra = "\nno planned waypoints (the planner failed before the run)"
     ax.set_title(run_title(summary, "Plan view, north up") + extra)
     ax.legend(loc="best", fontsize=8, framealpha=0.9)
     fig.tight_layout()
@@ -561,7 +532,7 @@ def main(argv):
     parser.add_argument("run_dir", nargs="?", metavar="OUT_DIR", help="the run's output folder")
     parser.add_argument("--csv", metavar="LOG.csv", help="the CSV log (default OUT_DIR/log.csv)")
     parser.add_argument("--summary", metavar="SUMMARY.json", help="the summary (default OUT_DIR/summary.json)")
-    parser.add_argument("--scenario", metavar="FILE", help="scenario YAML or resolved JSON (waypoints, switching)")
+    parser.add_argument("--scenario", metavar="FILE", help="the resolved scenario (default OUT_DIR/scenario.json)")
     parser.add_argument("--out", metavar="DIR", help="where to write the PNGs (default OUT_DIR)")
     args = parser.parse_args(argv)
     run_dir = args.run_dir
@@ -573,7 +544,7 @@ def main(argv):
     try:
         log = read_log(csv_path)
         summary = read_summary(summary_path, required=args.summary is not None)
-        scenario_path, note = find_scenario(args, run_dir, summary)
+        scenario_path, note = find_scenario(args, run_dir)
         if note:
             print(f"plot_run.py: note: {note}", file=sys.stderr)
         sc = read_scenario(scenario_path)

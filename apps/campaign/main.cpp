@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 
 #include "../common/cli_parse.hpp"
+#include "../common/plot_script.hpp"
 #include "auvlos/sim/campaign/campaign.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
@@ -38,7 +39,6 @@ void onSignal(int) { g_stop = 1; }
 using Vec3 = auvlos::Vec3<double>;
 
 constexpr const char* kTool = "auvcampaign";
-constexpr const char* kPython = "/usr/bin/python3";
 constexpr double kDegToRad = 3.141592653589793238462643383279502884 / 180.0;
 
 const char* const kDescription = R"(Fly SCENARIO N times; run i draws its start offset, start heading and current from
@@ -247,21 +247,6 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_{std::chrono::steady_clock::now()};
 };
 
-/// The histogram script, started with an argument vector: nothing in the folder name is parsed.
-void plot(const std::string& out_dir, bool quiet) {
-  const std::string script = AUVCAMPAIGN_PLOT_SCRIPT;
-  if (!std::filesystem::exists(script) || !std::filesystem::exists(kPython)) {
-    if (!quiet) {
-      std::cout << "plots      skipped (no /usr/bin/python3 or plot script)\n";
-    }
-    return;
-  }
-  const std::string folder = out_dir[0] == '-' ? "./" + out_dir : out_dir;  // never read as an option
-  if (sim::runProgram({kPython, script, folder}) != 0) {
-    sim::printError(kTool, "the plot script failed (the tables are complete)");
-  }
-}
-
 /// Print the key figures and return the exit code (0 when every run completed).
 int report(const std::vector<sim::KpiRow>& rows, const sim::CampaignManifest& m, const std::string& out_dir,
            double wall_s, bool quiet) {
@@ -292,7 +277,7 @@ int runMerge(const Options& o) {
     const sim::OutputLock lock(o.out_dir);
     sim::writeCampaign(o.out_dir, merged.first, merged.second, true);
     if (o.plots) {
-      plot(o.out_dir, o.quiet);
+      auvlos::apps::runPlotScript(kTool, "plot_campaign.py", o.out_dir, o.quiet, "the tables are");
     }
   } catch (const sim::OutputError& e) {
     sim::printError(kTool, e.what());
@@ -394,7 +379,7 @@ int runCampaign(const Options& o) {
     return sim::kExitOutputError;
   }
   if (whole && o.plots) {
-    plot(out_dir, o.quiet);
+    auvlos::apps::runPlotScript(kTool, "plot_campaign.py", out_dir, o.quiet, "the tables are");
   }
   return report(rows, manifest, out_dir, wall_s, o.quiet);
 }

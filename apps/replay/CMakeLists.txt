@@ -5,6 +5,7 @@ endif()
 add_executable(auvreplay main.cpp)
 target_link_libraries(auvreplay PRIVATE auvlos::sim CLI11::CLI11)
 auvlos_set_warnings(auvreplay)
+auvlos_tool(auvreplay)
 
 # The command-line tests in test_sim run the built auvreplay. test_sim is created later (tests/
 # comes after apps/), so hand the path over once the top-level directory is processed.

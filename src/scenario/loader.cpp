@@ -4,6 +4,7 @@
 #include "auvlos/sim/scenario/loader.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -12,9 +13,11 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "auvlos/sim/log/input_file.hpp"
+#include "auvlos/sim/log/version.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
 #include "auvlos/sim/scenario/mission_setup.hpp"
 #include "choices.hpp"
@@ -367,14 +370,21 @@ using Ref = std::function<T&(Scenario&)>;
 template <class T>
 using Refs = std::vector<Ref<T>>;
 using Parse = std::function<void(const Node&, const std::string&, Scenario&, Context&)>;
+using Json = nlohmann::ordered_json;
+/// The value of a key as the file would spell it (degrees for `*_deg` keys); it only reads the
+/// scenario (the refs it goes through are the parser's, hence the non-const reference).
+using Emit = std::function<Json(Scenario&)>;
 
 /// One key of the format: its documentation row, whether it is required once its section is
-/// present, and the routine that parses and stores its value.
+/// present, the routine that parses and stores its value, and the one that writes it back.
 struct Entry {
   KeyDoc doc;
   bool required{false};
   Parse parse;
+  Emit emit;
 };
+
+Json jsonVec(const Vec3<double>& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
 Scenario& defaults() {
   static Scenario d;
@@ -400,10 +410,31 @@ Entry number(std::string key, std::string unit, Range range, const Refs<double>&
             for (const auto& r : refs) {
               r(s) = v;
             }
-          }};
+          },
+          [ref = refs.front()](Scenario& s) { return Json(ref(s)); }};
 }
 Entry number(std::string key, std::string unit, Range range, const Ref<double>& ref, std::string meaning) {
   return number(std::move(key), std::move(unit), range, Refs<double>{ref}, std::move(meaning));
+}
+
+/// The degrees to write for an angle stored in radians: among the doubles next to
+/// radToDeg(rad), one that the loader's degToRad turns back into `rad` exactly, so a written
+/// scenario loads back as the same one; radToDeg(rad) itself when none of them does.
+double degreesOf(double rad) {
+  const double deg = radToDeg(rad);
+  double below = deg;
+  double above = deg;
+  for (int i = 0; i < 8; ++i) {
+    if (degToRad(below) == rad) {
+      return below;
+    }
+    if (degToRad(above) == rad) {
+      return above;
+    }
+    below = std::nextafter(below, -std::numeric_limits<double>::infinity());
+    above = std::nextafter(above, std::numeric_limits<double>::infinity());
+  }
+  return deg;
 }
 
 /// A `*_deg` key stored in radians.
@@ -415,7 +446,8 @@ Entry degrees(std::string key, Range range_deg, const Refs<double>& refs_rad, st
             for (const auto& r : refs_rad) {
               r(s) = v;
             }
-          }};
+          },
+          [ref = refs_rad.front()](Scenario& s) { return Json(degreesOf(ref(s))); }};
 }
 Entry degrees(std::string key, Range range_deg, const Ref<double>& ref_rad, std::string meaning) {
   return degrees(std::move(key), range_deg, Refs<double>{ref_rad}, std::move(meaning));
@@ -425,21 +457,24 @@ Entry boolean(std::string key, const Ref<bool>& ref, std::string meaning) {
   KeyDoc doc{std::move(key), "bool", "-", ref(defaults()) ? "true" : "false", "true, false", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseBool(n, k, c);
-          }};
+          },
+          [ref](Scenario& s) { return Json(ref(s)); }};
 }
 
 Entry text(std::string key, std::string def, const Ref<std::string>& ref, std::string meaning) {
   KeyDoc doc{std::move(key), "string", "-", std::move(def), "any", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseString(n, k, c);
-          }};
+          },
+          [ref](Scenario& s) { return Json(ref(s)); }};
 }
 
 Entry vec3(std::string key, const Ref<Vec3<double>>& ref, std::string meaning) {
   KeyDoc doc{std::move(key), "[x, y, z]", "m", formatVec(ref(defaults())), "each in [-1e6, 1e6]", std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseVec3(n, k, c);
-          }};
+          },
+          [ref](Scenario& s) { return jsonVec(ref(s)); }};
 }
 
 template <class E>
@@ -448,7 +483,8 @@ Entry choice(std::string key, Ref<E> ref, std::string meaning) {
              std::move(meaning)};
   return {doc, false, [ref](const Node& n, const std::string& k, Scenario& s, Context& c) {
             ref(s) = parseChoice<E>(n, k, c);
-          }};
+          },
+          [ref](Scenario& s) { return Json(detail::nameOf(ref(s))); }};
 }
 
 Entry required(Entry e) {
@@ -521,7 +557,8 @@ const std::vector<Entry>& schema() {
                      c.fail(k, n, "must be one of remus100 (got " + m + ")");
                    }
                    s.vehicle.model = m;
-                 }});
+                 },
+                 [](Scenario& s) { return Json(s.vehicle.model); }});
     // An actuator limit is the plant's and the saturation of the controllers driving it.
     t.push_back(degrees("vehicle.rudder_limit_deg", openClosed(0, 45),
                         {AUVLOS_REF(vehicle.params.rudder_limit_rad), AUVLOS_REF(mission.control.heading_smc.rudder_limit_rad),
@@ -550,6 +587,15 @@ const std::vector<Entry>& schema() {
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.waypoints = parseList<ScenarioWaypoint>(n, k, c, "waypoints", parseWaypoint);
+                 },
+                 [](Scenario& s) {
+                   Json list = Json::array();
+                   for (const auto& w : s.waypoints) {
+                     // A leg without its own speed flies speed_mps: written as flown.
+                     const double speed = w.speed_mps > 0.0 ? w.speed_mps : s.mission.guidance.default_speed_mps;
+                     list.push_back(Json{{"pos", jsonVec(w.pos_ned_m)}, {"speed_mps", speed}});
+                   }
+                   return list;
                  }});
     t.push_back(withDefaultText(vec3("planner.start_ned_m", AUVLOS_REF(planner.start_ned_m), "plan start"),
                                 "initial.position_ned_m"));
@@ -557,12 +603,22 @@ const std::vector<Entry>& schema() {
       s.planner.start_ned_m = parseVec3(n, k, c);
       s.planner.has_start = true;
     };
+    t.back().emit = [](Scenario& s) {
+      return jsonVec(s.planner.has_start ? s.planner.start_ned_m : s.initial.pos_ned_m);
+    };
     t.push_back(required(vec3("planner.goal_ned_m", AUVLOS_REF(planner.goal_ned_m), "plan goal")));
     t.push_back({{"planner.obstacles", "list of {center: [x, y, z], radius_m: r}", "m", "[]", "radius_m > 0",
                   "spherical obstacles"},
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.planner.obstacles = parseList<ScenarioObstacle>(n, k, c, "obstacles", parseObstacle);
+                 },
+                 [](Scenario& s) {
+                   Json list = Json::array();
+                   for (const auto& o : s.planner.obstacles) {
+                     list.push_back(Json{{"center", jsonVec(o.center_ned_m)}, {"radius_m", o.radius_m}});
+                   }
+                   return list;
                  }});
     t.push_back(number("planner.attractive_gain", "-", positive(), AUVLOS_REF(planner.attractive_gain),
                        "attractive gain zeta of U_att"));
@@ -585,13 +641,15 @@ const std::vector<Entry>& schema() {
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.planner.max_steps = static_cast<int>(parseInteger(n, k, c, closed(1, 1e6)));
-                 }});
+                 },
+                 [](Scenario& s) { return Json(s.planner.max_steps); }});
     t.push_back({{"planner.stall_window_steps", "integer", "-", std::to_string(defaults().planner.stall_window_steps),
                   "[2, 1000000]", "stall check: steps per window W"},
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.planner.stall_window_steps = static_cast<int>(parseInteger(n, k, c, closed(2, 1e6)));
-                 }});
+                 },
+                 [](Scenario& s) { return Json(s.planner.stall_window_steps); }});
     t.push_back(number("planner.stall_fraction", "-", Range{0, 1, true, true}, AUVLOS_REF(planner.stall_fraction),
                        "stalled when the net displacement over a window is below this times W * step_m"));
     t.push_back(degrees("planner.max_heading_change_deg", openClosed(0, 180),
@@ -617,6 +675,9 @@ const std::vector<Entry>& schema() {
                    const double v = parseNumber(n, k, c, positive());
                    s.mission.line.gain_per_m = v;  // the shape decides which field flies
                    s.mission.orbit.gain = v;
+                 },
+                 [](Scenario& s) {
+                   return Json(s.path_field.shape == FieldShape::kLine ? s.mission.line.gain_per_m : s.mission.orbit.gain);
                  }});
     t.push_back(number("path_field.depth_m", "m", closed(0, 100), AUVLOS_REF(path_field.depth_m), "depth held"));
     t.push_back(number("path_field.length_m", "m", positive(), AUVLOS_REF(path_field.length_m),
@@ -746,6 +807,17 @@ const std::vector<Entry>& schema() {
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.navigation.faults = parseList<NavFault>(n, k, c, "faults", parseFault);
+                 },
+                 [](Scenario& s) {
+                   Json list = Json::array();
+                   for (const auto& f : s.navigation.faults) {
+                     Json item{{"type", detail::nameOf(f.type)}, {"t_s", f.t_s}, {"duration_s", f.duration_s}};
+                     if (f.type == NavFaultType::kJump) {
+                       item["offset_m"] = jsonVec(f.offset_m);
+                     }
+                     list.push_back(item);
+                   }
+                   return list;
                  }});
     t.push_back(number("navigation.monitor.max_speed_mps", "m/s", positive(),
                        AUVLOS_REF(mission.navigation.max_speed_mps),
@@ -768,7 +840,8 @@ const std::vector<Entry>& schema() {
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.mission.navigation.confirm_samples =
                        static_cast<std::uint16_t>(parseInteger(n, k, c, closed(1, 65535)));
-                 }});
+                 },
+                 [](Scenario& s) { return Json(s.mission.navigation.confirm_samples); }});
     // sim
     t.push_back(number("sim.dt_s", "s", closed(1e-4, 1),
                        {AUVLOS_REF(sim.dt_s), AUVLOS_REF(mission.control.heading_lqr.sample_time_s)},
@@ -783,13 +856,19 @@ const std::vector<Entry>& schema() {
                  false,
                  [](const Node& n, const std::string& k, Scenario& s, Context& c) {
                    s.sim.seed = static_cast<std::uint32_t>(parseInteger(n, k, c, closed(0, 4294967295.0)));
-                 }});
+                 },
+                 [](Scenario& s) { return Json(s.sim.seed); }});
     // outputs
     t.push_back(text("outputs.dir", "out/<name>", AUVLOS_REF(outputs.dir),
                      "output folder (relative to the working directory)"));
     t.push_back(boolean("outputs.csv", AUVLOS_REF(outputs.csv), "write log.csv"));
     t.push_back(boolean("outputs.summary_json", AUVLOS_REF(outputs.summary_json), "write summary.json"));
     t.push_back(boolean("outputs.plots", AUVLOS_REF(outputs.plots), "run the plot script after the run"));
+    for (const auto& e : t) {
+      if (!e.emit) {
+        throw std::logic_error("scenario schema: key '" + e.doc.key + "' has no emitter");
+      }
+    }
     return t;
   }();
   return table;
@@ -1071,6 +1150,60 @@ std::string scenarioKeysMarkdown() {
           " | " + cell(d.range) + " | " + cell(d.meaning) + " |\n";
   }
   return md;
+}
+
+namespace {
+
+/// The scenario's keys as a tree of sections: every key of the schema but those of the path
+/// sources the scenario does not use, so the tree loads back as the same scenario.
+Json resolvedTree(const Scenario& scenario) {
+  Scenario s = scenario;  // the emitters read through the parser's (non-const) refs
+  Json tree = Json::object();
+  for (const auto& e : schema()) {
+    const std::string& key = e.doc.key;
+    const std::string head = key.substr(0, key.find('.'));
+    bool other_source = false;
+    for (const auto& [name, source] : detail::choices<PathSource>()) {
+      other_source = other_source || (head == name && source != s.path_source);
+    }
+    if (other_source) {
+      continue;
+    }
+    Json* node = &tree;
+    std::size_t at = 0;
+    for (std::size_t dot = key.find('.'); dot != std::string::npos; at = dot + 1, dot = key.find('.', at)) {
+      node = &(*node)[key.substr(at, dot - at)];
+    }
+    (*node)[key.substr(at)] = e.emit(s);
+  }
+  return tree;
+}
+
+}  // namespace
+
+std::string resolvedScenarioJson(const Scenario& s, const std::vector<Vec3<double>>& path_ned_m) {
+  Json doc = Json::object();
+  doc["auvlos_version"] = toolVersion();
+  doc["scenario_file"] = s.source_file;
+  doc["scenario_hash"] = scenarioHash(s);
+  doc["scenario"] = resolvedTree(s);
+  Json path = Json::array();
+  for (const auto& p : path_ned_m) {
+    path.push_back(jsonVec(p));
+  }
+  doc["path_ned_m"] = path;
+  return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+std::string scenarioHash(const Scenario& s) {
+  const std::string text = resolvedTree(s).dump(-1, ' ', false, Json::error_handler_t::replace);
+  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a, 64 bit
+  for (const unsigned char c : text) {
+    h = (h ^ c) * 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 Scenario loadScenarioFromString(const std::string& yaml_text, const std::string& origin,

@@ -16,6 +16,12 @@ add_test(NAME plots_run_figures_from_a_synthetic_log
          COMMAND ${AUVLOS_PLOT_PYTHON} ${check} run ${PROJECT_SOURCE_DIR})
 add_test(NAME plots_garbled_input_exits_2_with_one_message
          COMMAND ${AUVLOS_PLOT_PYTHON} ${check} bad ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvfields>)
+if(TARGET auvsim)
+  add_test(NAME plots_draw_the_path_flown_user_scenario_set_and_planner
+           COMMAND ${AUVLOS_PLOT_PYTHON} ${check} flown ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvsim>)
+  set_tests_properties(plots_draw_the_path_flown_user_scenario_set_and_planner
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS plots)
+endif()
 set_tests_properties(plots_field_grids_and_figures plots_run_figures_from_a_synthetic_log
                      plots_garbled_input_exits_2_with_one_message
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS plots)

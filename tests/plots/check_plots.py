@@ -4,6 +4,9 @@
   check_plots.py fields SOURCE_DIR AUVFIELDS   field grids against hand-worked facts, 4 PNGs
   check_plots.py run SOURCE_DIR                plot_run.py on a synthetic log, 7 PNGs
   check_plots.py bad SOURCE_DIR AUVFIELDS      garbled inputs: exit code 2, one clear message
+  check_plots.py flown SOURCE_DIR AUVSIM        the figures of real runs draw the path flown: a
+                                               scenario outside the tree, a --set override, a
+                                               planner run (from scenario.json and the log only)
 
 Exit 0 pass, 1 fail (the reasons printed), 77 skip (no matplotlib/numpy for this python).
 """
@@ -38,8 +41,8 @@ def check(cond, what):
         print("FAIL:", what)
 
 
-def run(cmd):
-    return subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=100)
+def run(cmd, cwd=None):
+    return subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=100, cwd=cwd)
 
 
 def check_png(path):
@@ -222,21 +225,21 @@ def check_run(src):
     script = os.path.join(src, "apps", "auvsim", "plot_run.py")
     with tempfile.TemporaryDirectory(prefix="auvlos_run_") as d:
         write_synthetic_run(src, d)
-        yaml_path = os.path.join(d, "scenario.yaml")
-        with open(yaml_path, "w", encoding="utf-8") as f:
-            f.write("name: synthetic\nwaypoints:\n  - [0, 0, 5]\n  - {pos: [100, 0, 5], speed_mps: 1.5}\n"
-                    "  - [100, -80, 15]\nguidance:\n  switching: sphere\n  acceptance_radius_m: 5\n")
-        # The explicit form, YAML scenario.
+        resolved = os.path.join(d, "resolved.json")
+        with open(resolved, "w", encoding="utf-8") as f:
+            json.dump({"auvlos_version": "test", "path_ned_m": WAYPOINTS,
+                       "scenario": {"guidance": {"switching": "sphere", "acceptance_radius_m": 5}}}, f)
+        # The explicit form.
         out = os.path.join(d, "explicit")
         r = run([sys.executable, script, "--csv", os.path.join(d, "log.csv"), "--summary",
-                 os.path.join(d, "summary.json"), "--scenario", yaml_path, "--out", out])
+                 os.path.join(d, "summary.json"), "--scenario", resolved, "--out", out])
         check(r.returncode == 0, f"plot_run.py (explicit) exit {r.returncode}: {r.stderr.strip()}")
         for name in RUN_PNGS:
             check_png(os.path.join(out, name))
-        # The form auvsim uses: one folder, with a resolved scenario.json in it.
-        os.remove(yaml_path)
+        # The form auvsim uses: one folder, with the resolved scenario.json in it.
         with open(os.path.join(d, "scenario.json"), "w", encoding="utf-8") as f:
-            json.dump({"waypoints": WAYPOINTS, "guidance": {"switching": "radius", "acceptance_radius_m": 4}}, f)
+            json.dump({"auvlos_version": "test", "path_ned_m": WAYPOINTS,
+                       "scenario": {"guidance": {"switching": "radius", "acceptance_radius_m": 4}}}, f)
         r = run([sys.executable, script, d])
         check(r.returncode == 0, f"plot_run.py OUT_DIR exit {r.returncode}: {r.stderr.strip()}")
         check("note" not in r.stderr, f"unexpected note with scenario.json present: {r.stderr.strip()}")
@@ -286,12 +289,15 @@ def check_bad(src, auvfields):
         p = variant("summary.json", "{not json")
         expect_clear_failure([sys.executable, script, "--csv", good, "--summary", p, "--out", out], "bad summary",
                              "summary.json")
-        p = variant("bad.yaml", "waypoints: [[0, 0, 5], [1, 2\n")
-        expect_clear_failure([sys.executable, script, "--csv", good, "--scenario", p, "--out", out], "bad YAML",
-                             "bad.yaml")
-        p = variant("shape.json", json.dumps({"waypoints": [[0, 0, 5], "north"]}))
+        p = variant("bad.json", '{"scenario": {"waypoints": [[0, 0, 5], [1, 2\n')
+        expect_clear_failure([sys.executable, script, "--csv", good, "--scenario", p, "--out", out], "bad JSON",
+                             "bad.json")
+        p = variant("scenario.yaml", "waypoints: [[0, 0, 5], [1, 2, 3]]\n")
         expect_clear_failure([sys.executable, script, "--csv", good, "--scenario", p, "--out", out],
-                             "a waypoint that is not [x, y, z]", "waypoints[1]")
+                             "a scenario YAML instead of the resolved scenario", "scenario.yaml")
+        p = variant("shape.json", json.dumps({"scenario": {}, "path_ned_m": [[0, 0, 5], "north"]}))
+        expect_clear_failure([sys.executable, script, "--csv", good, "--scenario", p, "--out", out],
+                             "a waypoint that is not [x, y, z]", "path_ned_m[1]")
 
         fields = os.path.join(d, "fields")
         r = run([auvfields, fields])
@@ -304,8 +310,84 @@ def check_bad(src, auvfields):
         check(r.returncode == 2 and "OUT_DIR" in r.stderr, "auvfields without OUT_DIR is not a clear usage error")
 
 
+def plot_module(script):
+    """plot_run.py imported, to read a run's inputs as its figures do."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("plot_run", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def fly(auvsim, scenario, out, *sets, cwd):
+    r = run([auvsim, scenario, "--out", out, "--quiet", *[a for s in sets for a in ("--set", s)]], cwd=cwd)
+    check(r.returncode in (0, 1), f"auvsim {scenario} {sets}: exit {r.returncode}: {r.stderr.strip()}")
+    check("plot" not in r.stderr, f"auvsim {scenario}: plot script complaint: {r.stderr.strip()}")
+    with open(os.path.join(out, "scenario.json"), encoding="utf-8") as f:
+        doc = json.load(f)
+    for name in RUN_PNGS:
+        check_png(os.path.join(out, name))
+    return doc
+
+
+def close(a, b, tol=1e-9):
+    return len(a) == len(b) and all(abs(float(x) - float(y)) <= tol for p, q in zip(a, b) for x, y in zip(p, q))
+
+
+def check_flown(src, auvsim):
+    """What the figures of real runs draw is the path of that run, read from the run folder."""
+    plot_run = plot_module(os.path.join(src, "apps", "auvsim", "plot_run.py"))
+    with tempfile.TemporaryDirectory(prefix="auvlos_flown_") as d:
+        elsewhere = os.path.join(d, "cwd")  # not the source tree, no scenarios/ folder
+        os.makedirs(elsewhere)
+        # 1. A user's own scenario, outside the repository.
+        user = os.path.join(d, "my_survey.yaml")
+        user_wps = [[0, 0, 4], [80, 30, 4], [140, -20, 6]]
+        with open(user, "w", encoding="utf-8") as f:
+            f.write("initial: {position_ned_m: [0, 0, 4], speed_mps: 1.3}\nwaypoints:\n" +
+                    "".join(f"  - {w}\n" for w in user_wps) + "sim: {t_max_s: 300}\n")
+        out = os.path.join(d, "user")
+        doc = fly(auvsim, user, out, cwd=elsewhere)
+        check(doc["scenario"]["name"] == "my_survey", f"resolved name {doc['scenario'].get('name')!r}")
+        check(doc["scenario"]["guidance"]["lookahead_m"] > 0, "defaults not filled in scenario.json")
+        check(isinstance(doc.get("auvlos_version"), str) and doc["auvlos_version"], "no tool version")
+        check(close(doc["path_ned_m"], user_wps), f"user scenario: path_ned_m {doc['path_ned_m']}")
+        check(close(plot_run.read_scenario(os.path.join(out, "scenario.json"))["waypoints"], user_wps),
+              "user scenario: the figures do not read its waypoints")
+        # 2. A --set override of the waypoints and a key.
+        moved = [[0, 0, 5], [60, 40, 5], [120, 0, 5]]
+        out = os.path.join(d, "override")
+        doc = fly(auvsim, os.path.join(src, "scenarios", "three_wp.yaml"), out,
+                  "waypoints=" + json.dumps(moved), "guidance.lookahead_m=21", "sim.t_max_s=300", cwd=elsewhere)
+        check(close(doc["path_ned_m"], moved), f"--set waypoints: path_ned_m {doc['path_ned_m']}")
+        check(doc["scenario"]["guidance"]["lookahead_m"] == 21, "--set guidance.lookahead_m not in scenario.json")
+        check(close(plot_run.read_scenario(os.path.join(out, "scenario.json"))["waypoints"], moved),
+              "--set waypoints: the figures draw another path")
+        # The resolved scenario loads back and flies the same run.
+        again = os.path.join(d, "again.json")
+        with open(again, "w", encoding="utf-8") as f:
+            json.dump(doc["scenario"], f)
+        out2 = os.path.join(d, "again")
+        doc2 = fly(auvsim, again, out2, cwd=elsewhere)
+        check(doc2["scenario_hash"] == doc["scenario_hash"], "the resolved scenario does not load back alike")
+        with open(os.path.join(out, "log.csv"), encoding="utf-8") as f1, \
+                open(os.path.join(out2, "log.csv"), encoding="utf-8") as f2:
+            check(f1.read() == f2.read(), "the resolved scenario flies another run")
+        # 3. A planner run: its planned waypoints are drawn.
+        out = os.path.join(d, "planner")
+        doc = fly(auvsim, os.path.join(src, "scenarios", "obstacles_planner.yaml"), out, "sim.t_max_s=120",
+                  cwd=elsewhere)
+        goal = doc["scenario"]["planner"]["goal_ned_m"]
+        path = doc["path_ned_m"]
+        check("waypoints" not in doc["scenario"], "a planner scenario.json also holds waypoints")
+        check(len(path) >= 2 and math.dist(path[-1], goal) <= doc["scenario"]["planner"]["goal_tolerance_m"] + 1e-6,
+              f"planner: path_ned_m {path} does not end at the goal {goal}")
+        check(close(plot_run.read_scenario(os.path.join(out, "scenario.json"))["waypoints"], path),
+              "planner: the figures do not read the planned waypoints")
+
+
 def main(argv):
-    if len(argv) < 2 or argv[0] not in ("fields", "run", "bad"):
+    if len(argv) < 2 or argv[0] not in ("fields", "run", "bad", "flown"):
         print(__doc__, file=sys.stderr)
         return 2
     mode, src = argv[0], argv[1]
@@ -313,6 +395,8 @@ def main(argv):
         check_fields(src, argv[2])
     elif mode == "run":
         check_run(src)
+    elif mode == "flown":
+        check_flown(src, argv[2])
     else:
         check_bad(src, argv[2])
     print(f"{mode}: {'FAILED ' + str(len(failures)) if failures else 'all passed'}")

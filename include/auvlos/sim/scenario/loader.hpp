@@ -62,4 +62,16 @@ Scenario loadScenarioFromString(const std::string& yaml_text, const std::string&
 Scenario loadScenarioFromNode(const YAML::Node& root, const std::string& origin,
                               const std::vector<std::string>& overrides = {});
 
+/// The resolved scenario of a run as JSON text (the run folder's scenario.json,
+/// docs/figures.md): `auvlos_version`, `scenario_file`, `scenario_hash`, `scenario` -- every
+/// key of the format with the value the run uses (after `--set`, defaults filled, `name`
+/// from the file stem, angles in degrees as in the file; of the path sources only the one
+/// flown), which loads back as the same scenario -- and `path_ned_m`, the waypoints flown
+/// (the planned ones for a planner scenario, none for a path field).
+std::string resolvedScenarioJson(const Scenario& s, const std::vector<Vec3<double>>& path_ned_m);
+
+/// 16 hex digits (64-bit FNV-1a) of the resolved `scenario` tree: equal for scenarios that fly
+/// alike whatever file and overrides they came from.
+std::string scenarioHash(const Scenario& s);
+
 }  // namespace auvlos::sim
