@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages auvlos needs, only those that are missing (idempotent).
-# Usage: cmake/deps.sh GROUP...   groups: build plots python test firmware all
+# Usage: cmake/deps.sh GROUP...   groups: build plots python test firmware slurm all
 #   build     compiler, CMake, Ninja, Eigen, Boost (odeint), yaml-cpp, CLI11, nlohmann/json, Catch2,
 #             Google Benchmark
 #   plots     Debian's python3 with matplotlib, for the PNG figures
 #   python    pybind11, Python headers, NumPy, pytest, matplotlib: the module `auvlos` (python/)
 #   test      clang (fuzzers, clang-tidy), cppcheck, sanitizer runtimes
 #   firmware  arm-none-eabi cross toolchain, newlib, qemu-system-arm
+#   slurm     Slurm (slurmctld, slurmd, client commands) and MUNGE: the single-node cluster
+#             the campaign test starts (tests/campaign/check_slurm.py, docs/slurm.md)
 set -euo pipefail
 
 declare -A GROUP=(
@@ -15,16 +17,17 @@ declare -A GROUP=(
   [python]="pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib"
   [test]="clang clang-tidy cppcheck libclang-rt-14-dev"
   [firmware]="gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
+  [slurm]="slurmctld slurmd slurm-client munge"
 )
 
 wanted=()
 for g in "$@"; do
   if [ "$g" = all ]; then
-    for k in build plots python test firmware; do wanted+=(${GROUP[$k]}); done
+    for k in build plots python test firmware slurm; do wanted+=(${GROUP[$k]}); done
   elif [ -n "${GROUP[$g]:-}" ]; then
     wanted+=(${GROUP[$g]})
   else
-    echo "deps.sh: unknown group '$g' (build plots python test firmware all)" >&2
+    echo "deps.sh: unknown group '$g' (build plots python test firmware slurm all)" >&2
     exit 2
   fi
 done

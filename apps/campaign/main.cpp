@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -22,7 +23,9 @@
 #include "../common/cli_parse.hpp"
 #include "../common/plot_script.hpp"
 #include "auvlos/sim/campaign/campaign.hpp"
+#include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
+#include "auvlos/sim/log/input_file.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
 #include "auvlos/sim/log/spawn.hpp"
@@ -45,16 +48,22 @@ const char* const kDescription = R"(Fly SCENARIO N times; run i draws its start 
 a generator seeded with SplitMix64(seed xor i * 0x9E3779B97F4A7C15), so the results
 do not depend on the thread count, the order of runs, or sharding.
 Writes <out>/kpi.csv (one row per run), <out>/summary.json (success rate, percentiles),
-<out>/campaign.json (what was run) and <out>/histograms.png.
+<out>/campaign.json (what was run: scenario hash, tool version) and <out>/histograms.png.
+Each run is kept in <out>/kpi.partial.csv as it finishes; a stopped shard continues
+with the same command and --resume (docs/slurm.md).
   auvcampaign SCENARIO.yaml --runs N [options]
   auvcampaign merge DIR... --out DIR [--no-plots])";
 
 const char* const kFooter = R"(Numbers are plain decimals: no sign on counts, no spaces. The variation flags
 override scenario values and must keep them in the scenario's ranges.
-A progress bar is drawn on stderr when it is a terminal.
-exit codes: 0 every run completed; 1 some run failed or the campaign was interrupted;
-2 bad input (command line, scenario, shard folders); 3 the output could not be
-written (folder not creatable, in use by another run, disk full).
+Progress: a bar on stderr when it is a terminal, else a line every 10 % or 10 s.
+Threads: default the CPUs this process may run on (affinity mask), at most
+SLURM_CPUS_PER_TASK where set.
+exit codes (docs/exit-codes.md): 0 the campaign ran (failed runs are results, counted in
+kpi.csv and summary.json; with --fail-on-failed-runs a failed run gives 1); 1 interrupted
+(SIGINT/SIGTERM: the finished runs are kept, --resume continues); 2 bad input (command
+line, scenario, shard folders that do not merge); 3 the output could not be written
+(folder not creatable, in use by another run, disk full).
 )";
 
 constexpr unsigned long long kMaxThreads = 1024;
@@ -72,6 +81,8 @@ struct Options {
   std::string out_dir;
   bool plots{true};
   bool quiet{false};
+  bool resume{false};
+  bool fail_on_failed_runs{false};
   bool has_current_speed{false};
 };
 
@@ -131,7 +142,9 @@ Options parseArgs(int argc, char** argv) {
   app.add_option("inputs", o.inputs, "SCENARIO.yaml, or the shard folders of a merge")->type_name("FILE|DIR");
   app.add_option("--runs", runs, "number of runs, in [1, 1000000] (required)")->type_name("N");
   app.add_option("--seed", seed, "campaign seed, in [0, 2^64 - 1] (default 1)")->type_name("S");
-  app.add_option("--threads", threads, "worker threads, in [1, 1024] (default: all cores)")->type_name("T");
+  app.add_option("--threads", threads,
+                 "worker threads, in [1, 1024] (default: the CPUs of the affinity mask, at most SLURM_CPUS_PER_TASK)")
+      ->type_name("T");
   app.add_option("--shard", shard, "run only slice K of N (0 <= K < N); merge the slices later")->type_name("K/N");
   app.add_option("--out", o.out_dir, "output folder (default out/campaign_<scenario name>)")->type_name("DIR");
   app.add_option("--set", o.overrides, "scenario override, as in auvsim (repeatable)")
@@ -148,7 +161,11 @@ Options parseArgs(int argc, char** argv) {
       ->type_name("D");
   bool no_plots = false;
   app.add_flag("--no-plots", no_plots, "do not draw the histograms");
-  app.add_flag("--quiet", o.quiet, "no progress bar and no summary lines");
+  app.add_flag("--quiet", o.quiet, "no progress and no summary lines");
+  app.add_flag("--resume", o.resume,
+               "continue the campaign (or shard) in --out: keep its finished runs, fly the others");
+  app.add_flag("--fail-on-failed-runs", o.fail_on_failed_runs,
+               "exit 1 when any run did not complete (default: 0, failed runs are results)");
   app.footer(kFooter);
   std::vector<std::string> args = auvlos::apps::argsOf(argc, argv, first);
   auvlos::apps::parseOrExit(app, args, kTool);
@@ -221,35 +238,54 @@ Options parseArgs(int argc, char** argv) {
   return o;
 }
 
-/// A one-line progress bar on stderr, redrawn at most every 1 %.
-class ProgressBar {
+/// Progress on stderr: on a terminal a one-line bar, redrawn at most every 1 %; otherwise
+/// (a batch log) a line each time another 10 % of the runs is done or 10 s have passed.
+class Progress {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  Progress(bool quiet, bool terminal) : enabled_(!quiet), terminal_(terminal) {}
   void update(std::size_t done, std::size_t total) {
-    const std::size_t percent = total == 0 ? 100 : done * 100 / total;
-    if (!enabled_ || (percent == last_percent_ && done != total)) {
+    if (!enabled_) {
       return;
     }
-    last_percent_ = percent;
-    constexpr std::size_t kWidth = 40;
-    const std::size_t filled = total == 0 ? kWidth : done * kWidth / total;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu runs %5.1f s", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), done, total, elapsed);
-    if (done == total) {
-      std::fputc('\n', stderr);
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const std::size_t percent = total == 0 ? 100 : done * 100 / total;
+    if (terminal_) {
+      if (percent == last_percent_ && done != total) {
+        return;
+      }
+      last_percent_ = percent;
+      constexpr std::size_t kWidth = 40;
+      const std::size_t filled = total == 0 ? kWidth : done * kWidth / total;
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs %5.1f s", std::string(filled, '#').c_str(),
+                   std::string(kWidth - filled, '.').c_str(), done, total, elapsed);
+      if (done == total) {
+        std::fputc('\n', stderr);
+      }
+      return;
     }
+    const std::size_t decile = percent / 10;
+    if (decile == last_decile_ && std::chrono::duration<double>(now - last_line_).count() < 10.0) {
+      return;
+    }
+    last_decile_ = decile;
+    last_line_ = now;
+    std::fprintf(stderr, "%s: %zu/%zu runs (%zu %%), %.1f s\n", kTool, done, total, percent, elapsed);
   }
 
  private:
-  bool enabled_;                   // stderr is a terminal and not --quiet
-  std::size_t last_percent_{101};  // percentage last drawn
+  bool enabled_;
+  bool terminal_;
+  std::size_t last_percent_{101};  // terminal: percentage last drawn
+  std::size_t last_decile_{0};     // batch log: tens of percent last printed
   std::chrono::steady_clock::time_point start_{std::chrono::steady_clock::now()};
+  std::chrono::steady_clock::time_point last_line_{start_};
 };
 
-/// Print the key figures and return the exit code (0 when every run completed).
+/// Print the key figures and return the exit code: 0, or 1 with `fail_on_failed_runs` when
+/// a run did not complete.
 int report(const std::vector<sim::KpiRow>& rows, const sim::CampaignManifest& m, const std::string& out_dir,
-           double wall_s, bool quiet) {
+           double wall_s, bool quiet, bool fail_on_failed_runs) {
   const sim::CampaignSummary s = sim::summarise(rows);
   if (!quiet) {
     std::printf("campaign   %s: %zu of %zu runs (shard %zu/%zu), seed %llu\n", m.scenario.c_str(), rows.size(),
@@ -262,7 +298,7 @@ int report(const std::vector<sim::KpiRow>& rows, const sim::CampaignManifest& m,
     }
     std::printf("outputs    %s/\n", out_dir.c_str());
   }
-  return s.reached == rows.size() ? 0 : 1;
+  return fail_on_failed_runs && s.reached != rows.size() ? sim::kExitMissionFailed : sim::kExitCompleted;
 }
 
 int runMerge(const Options& o) {
@@ -283,7 +319,7 @@ int runMerge(const Options& o) {
     sim::printError(kTool, e.what());
     return sim::kExitOutputError;
   }
-  return report(merged.second, merged.first, o.out_dir, 0.0, o.quiet);
+  return report(merged.second, merged.first, o.out_dir, 0.0, o.quiet, o.fail_on_failed_runs);
 }
 
 /// "x" of a number for a --set override (round-trip digits).
@@ -320,6 +356,55 @@ void checkOverrides(const Options& o, const sim::Scenario& base) {
   }
 }
 
+/// The rows kept as runs finish, in the output folder until the campaign is complete.
+constexpr const char* kKeptFile = "kpi.partial.csv";
+
+void writeText(const std::string& path, const std::string& text) {
+  sim::AtomicFile f(path);
+  f.stream() << text;
+  f.commit();
+}
+
+/// With --resume, the runs the folder already holds (kept rows, or the whole table of a
+/// finished shard), after checking that its campaign.json describes this very campaign.
+std::vector<sim::KpiRow> keptRows(const Options& o, const sim::CampaignManifest& m, const std::string& out_dir) {
+  if (!o.resume) {
+    return {};
+  }
+  const std::string manifest = out_dir + "/campaign.json";
+  if (!std::filesystem::exists(manifest)) {
+    return {};  // nothing flown yet
+  }
+  const sim::CampaignManifest there = sim::readManifest(manifest);
+  if (sim::toJson(there) != sim::toJson(m)) {
+    throw sim::CampaignError("--resume: " + manifest + " is another campaign or shard (scenario hash " +
+                             there.scenario_hash + ", shard " + std::to_string(there.shard.index) + "/" +
+                             std::to_string(there.shard.count) + "); give the same command as before");
+  }
+  for (const std::string name : {kKeptFile, "kpi.csv"}) {
+    const std::string path = out_dir + "/" + name;
+    if (std::filesystem::exists(path)) {
+      return sim::parseKeptRows(sim::readInputFile(path, std::size_t{512} * 1024 * 1024, "kept runs"), path,
+                                m.config, m.shard);
+    }
+  }
+  return {};
+}
+
+/// kpi.partial.csv, started anew with the header and the rows kept so far.
+std::ofstream openKept(const std::string& path, const std::vector<sim::KpiRow>& done) {
+  std::ofstream f(path, std::ios::trunc);
+  f << sim::kpiCsvHeader() << "\n";
+  for (const sim::KpiRow& r : done) {
+    f << sim::toKpiCsvLine(r);
+  }
+  f.flush();
+  if (!f) {
+    throw sim::OutputError("cannot write " + path);
+  }
+  return f;
+}
+
 int runCampaign(const Options& o) {
   sim::Scenario scenario;
   try {
@@ -332,11 +417,7 @@ int runCampaign(const Options& o) {
     sim::printError(kTool, e.what());
     return sim::kExitBadInput;
   }
-  sim::CampaignManifest manifest;
-  manifest.scenario = scenario.name;
-  manifest.config = o.config;
-  manifest.overrides = o.overrides;
-  manifest.shard = o.shard;
+  const sim::CampaignManifest manifest = sim::manifestOf(scenario, o.config, o.overrides, o.shard);
   const std::string out_dir = o.out_dir.empty() ? "out/campaign_" + scenario.name : o.out_dir;
   std::unique_ptr<sim::OutputLock> lock;
   try {
@@ -346,14 +427,31 @@ int runCampaign(const Options& o) {
     return sim::kExitOutputError;
   }
 
+  sim::CampaignRunOptions run;
+  std::ofstream kept;  // kpi.partial.csv: each row as its run finishes
+  try {
+    run.done = keptRows(o, manifest, out_dir);
+    writeText(out_dir + "/campaign.json", sim::toJson(manifest));
+    kept = openKept(out_dir + "/" + kKeptFile, run.done);
+  } catch (const sim::CampaignError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
+  } catch (const sim::InputFileError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
+  } catch (const sim::OutputError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
+  }
+
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  ProgressBar bar(!o.quiet && ::isatty(STDERR_FILENO) != 0);
-  sim::CampaignRunOptions run;
+  Progress progress(o.quiet, ::isatty(STDERR_FILENO) != 0);
   run.threads = o.threads;
   run.shard = o.shard;
   run.stop = &g_stop;
-  run.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  run.progress = [&progress](std::size_t done, std::size_t total) { progress.update(done, total); };
+  run.on_row = [&kept](const sim::KpiRow& row) { kept << sim::toKpiCsvLine(row) << std::flush; };
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<sim::KpiRow> rows;
   try {
@@ -368,12 +466,22 @@ int runCampaign(const Options& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const sim::RunRange range = sim::shardRange(o.config.runs, o.shard);
   const bool whole = o.shard.count == 1;
+  if (!kept) {
+    sim::printError(kTool, "could not keep the finished runs in " + out_dir + "/" + kKeptFile);
+    return sim::kExitOutputError;
+  }
+  kept.close();
   if (rows.size() != range.end - range.begin) {
-    sim::printError(kTool, "interrupted after " + std::to_string(rows.size()) + " runs; no output written");
+    sim::printError(kTool, "interrupted: the finished runs are kept in " + out_dir + "/" + kKeptFile +
+                               "; the same command with --resume flies the others");
     return sim::kExitMissionFailed;
   }
   try {
     sim::writeCampaign(out_dir, manifest, rows, whole);
+    std::filesystem::remove(out_dir + "/" + kKeptFile);
+  } catch (const std::filesystem::filesystem_error& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
   } catch (const sim::OutputError& e) {
     sim::printError(kTool, e.what());
     return sim::kExitOutputError;
@@ -381,7 +489,10 @@ int runCampaign(const Options& o) {
   if (whole && o.plots) {
     auvlos::apps::runPlotScript(kTool, "plot_campaign.py", out_dir, o.quiet, "the tables are");
   }
-  return report(rows, manifest, out_dir, wall_s, o.quiet);
+  if (!o.quiet) {
+    std::printf("threads    %u\n", o.threads != 0 ? o.threads : sim::defaultThreads());
+  }
+  return report(rows, manifest, out_dir, wall_s, o.quiet, o.fail_on_failed_runs);
 }
 
 }  // namespace

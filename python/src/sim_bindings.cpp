@@ -481,11 +481,7 @@ PyCampaignResult campaign(const ScenarioHandle& h, std::size_t runs, std::uint64
   out.summary = whole ? py::object(campaignSummaryDict(sim::summarise(rows))) : py::none();
   if (!out_dir.is_none()) {
     const std::string dir = pathText(out_dir);
-    sim::CampaignManifest manifest;
-    manifest.scenario = h.scenario.name;
-    manifest.config = config;
-    manifest.overrides = h.overrides;
-    manifest.shard = options.shard;
+    const sim::CampaignManifest manifest = sim::manifestOf(h.scenario, config, h.overrides, options.shard);
     py::gil_scoped_release nogil;
     sim::writeCampaign(dir, manifest, rows, whole);
     out.out_dir = dir;

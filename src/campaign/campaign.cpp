@@ -13,6 +13,8 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <sched.h>
+#include <set>
 #include <thread>
 
 #include "../log/json_out.hpp"
@@ -21,6 +23,8 @@
 #include "auvlos/sim/log/safe_name.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
 #include "auvlos/sim/log/summary.hpp"
+#include "auvlos/sim/log/version.hpp"
+#include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"
 
 namespace auvlos::sim {
@@ -206,6 +210,23 @@ Scenario applyDraw(const Scenario& base, const RunDraw& draw) {
 
 // --- the pool ----------------------------------------------------------------------------------
 
+unsigned defaultThreads() noexcept {
+  unsigned n = std::max(1U, std::thread::hardware_concurrency());
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) {
+    n = static_cast<unsigned>(CPU_COUNT(&set));
+  }
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    char* end = nullptr;
+    const unsigned long v = std::strtoul(slurm, &end, 10);
+    if (end != slurm && *end == '\0' && v > 0 && v < n) {
+      n = static_cast<unsigned>(v);
+    }
+  }
+  return n;
+}
+
 std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& config, const CampaignRunOptions& options) {
   requireValid(config);
   if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
@@ -214,13 +235,33 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
   const RunRange range = shardRange(config.runs, options.shard);
   const std::size_t n = range.end - range.begin;
   // Rows are kept as they finish, never reserved for the whole campaign: `rows` holds the
-  // finished prefix in run order, `pending` the runs finished ahead of an unfinished one.
+  // finished prefix in run order, `pending` the runs finished ahead of an unfinished one
+  // (and the rows of a resumed shard); `todo` the shard's runs still to fly.
   std::vector<KpiRow> rows;
   std::map<std::size_t, KpiRow> pending;
+  for (const KpiRow& r : options.done) {
+    if (r.draw.run < range.begin || r.draw.run >= range.end) {
+      throw CampaignError("resume: run " + std::to_string(r.draw.run) + " is not in shard " + shardText(options.shard));
+    }
+    pending.emplace(r.draw.run - range.begin, r);
+  }
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pending.count(i) == 0) {
+      todo.push_back(i);
+    }
+  }
+  const auto flush = [&] {
+    for (auto it = pending.find(rows.size()); it != pending.end(); it = pending.find(rows.size())) {
+      rows.push_back(std::move(it->second));
+      pending.erase(it);
+    }
+  };
+  flush();
   std::atomic<std::size_t> next{0};
   std::atomic<bool> abort{false};
   std::mutex mutex;  // guards rows, pending, finished, error and the progress callback
-  std::size_t finished = 0;
+  std::size_t finished = n - todo.size();
   std::exception_ptr error;
 
   const auto worker = [&] {
@@ -228,10 +269,11 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
       if (abort.load() || (options.stop != nullptr && *options.stop != 0)) {
         return;
       }
-      const std::size_t i = next.fetch_add(1);
-      if (i >= n) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo.size()) {
         return;
       }
+      const std::size_t i = todo[k];
       KpiRow row;
       try {
         const RunDraw draw = drawRun(config, base, range.begin + i);
@@ -246,19 +288,19 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
         return;
       }
       const std::lock_guard<std::mutex> lock(mutex);
-      pending.emplace(i, std::move(row));
-      for (auto it = pending.find(rows.size()); it != pending.end(); it = pending.find(rows.size())) {
-        rows.push_back(std::move(it->second));
-        pending.erase(it);
+      if (options.on_row) {
+        options.on_row(row);
       }
+      pending.emplace(i, std::move(row));
+      flush();
       ++finished;
       if (options.progress) {
         options.progress(finished, n);
       }
     }
   };
-  unsigned threads = options.threads != 0 ? options.threads : std::max(1U, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+  unsigned threads = options.threads != 0 ? options.threads : defaultThreads();
+  threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, todo.size())));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) {
     pool.emplace_back(worker);
@@ -283,16 +325,20 @@ const std::string& kpiCsvHeader() {
   return header;
 }
 
+std::string toKpiCsvLine(const KpiRow& r) {
+  const RunDraw& d = r.draw;
+  return std::to_string(d.run) + "," + std::to_string(d.seed) + "," + number(d.north_offset_m) + "," +
+         number(d.east_offset_m) + "," + number(d.depth_offset_m) + "," + number(d.heading_offset_rad) + "," +
+         number(d.current_speed_mps) + "," + number(d.current_direction_rad) + "," + (r.reached ? "1" : "0") + "," +
+         r.status + "," + std::to_string(r.waypoints_reached) + "," + number(r.time_s) + "," +
+         number(r.cross_track_rms_m) + "," + number(r.cross_track_max_m) + "," + number(r.final_position_error_m) +
+         "\n";
+}
+
 std::string toKpiCsv(const std::vector<KpiRow>& rows) {
   std::string out = kpiCsvHeader() + "\n";
   for (const KpiRow& r : rows) {
-    const RunDraw& d = r.draw;
-    out += std::to_string(d.run) + "," + std::to_string(d.seed) + "," + number(d.north_offset_m) + "," +
-           number(d.east_offset_m) + "," + number(d.depth_offset_m) + "," + number(d.heading_offset_rad) + "," +
-           number(d.current_speed_mps) + "," + number(d.current_direction_rad) + "," + (r.reached ? "1" : "0") +
-           "," + r.status + "," + std::to_string(r.waypoints_reached) + "," + number(r.time_s) + "," +
-           number(r.cross_track_rms_m) + "," + number(r.cross_track_max_m) + "," +
-           number(r.final_position_error_m) + "\n";
+    out += toKpiCsvLine(r);
   }
   return out;
 }
@@ -444,6 +490,18 @@ std::string toJson(const CampaignSummary& s, const std::string& scenario_name, c
 
 // --- manifest, files, merge --------------------------------------------------------------------
 
+CampaignManifest manifestOf(const Scenario& scenario, const CampaignConfig& config,
+                            const std::vector<std::string>& overrides, const Shard& shard) {
+  CampaignManifest m;
+  m.scenario = scenario.name;
+  m.scenario_hash = scenarioHash(scenario);
+  m.auvlos_version = toolVersion();
+  m.config = config;
+  m.overrides = overrides;
+  m.shard = shard;
+  return m;
+}
+
 std::string toJson(const CampaignManifest& m) {
   const CampaignVariation& v = m.config.variation;
   nlohmann::ordered_json variation;
@@ -455,6 +513,8 @@ std::string toJson(const CampaignManifest& m) {
   variation["current_direction_rad"] = jsonNumber(v.current_direction_rad);
   nlohmann::ordered_json j;
   j["scenario"] = m.scenario;
+  j["scenario_hash"] = m.scenario_hash;
+  j["auvlos_version"] = m.auvlos_version;
   j["runs"] = m.config.runs;
   j["seed"] = m.config.seed;
   j["shard"] = shardText(m.shard);
@@ -468,6 +528,8 @@ CampaignManifest readManifest(const std::string& path) {
   try {
     const nlohmann::json root = nlohmann::json::parse(readFile(path, kMaxManifestBytes));
     m.scenario = root.at("scenario").get<std::string>();
+    m.scenario_hash = root.at("scenario_hash").get<std::string>();
+    m.auvlos_version = root.at("auvlos_version").get<std::string>();
     m.config.runs = root.at("runs").get<std::size_t>();
     m.config.seed = root.at("seed").get<std::uint64_t>();
     m.shard = parseShard(root.at("shard").get<std::string>());
@@ -507,6 +569,23 @@ void writeCampaign(const std::string& dir, const CampaignManifest& manifest, con
   write("campaign.json", toJson(manifest));
 }
 
+std::vector<KpiRow> parseKeptRows(const std::string& text, const std::string& origin, const CampaignConfig& config,
+                                  const Shard& shard) {
+  const std::size_t end = text.rfind('\n');
+  const std::vector<KpiRow> rows = parseKpiCsv(end == std::string::npos ? text : text.substr(0, end + 1), origin);
+  const RunRange range = shardRange(config.runs, shard);
+  std::set<std::size_t> seen;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const RunDraw& d = rows[i].draw;
+    if (d.run < range.begin || d.run >= range.end || d.seed != runSeed(config.seed, d.run) ||
+        !seen.insert(d.run).second) {
+      throw CampaignError(origin + ":" + std::to_string(i + 2) + ": run " + std::to_string(d.run) +
+                          " is not a run of shard " + shardText(shard) + " of this campaign, or is there twice");
+    }
+  }
+  return rows;
+}
+
 std::pair<CampaignManifest, std::vector<KpiRow>> mergeShards(const std::vector<std::string>& dirs) {
   if (dirs.empty()) {
     throw CampaignError("merge: no shard folders given");
@@ -521,6 +600,16 @@ std::pair<CampaignManifest, std::vector<KpiRow>> mergeShards(const std::vector<s
   std::vector<int> seen(count, -1);
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const CampaignManifest& m = manifests[i];
+    const CampaignManifest& first = manifests.front();
+    if (m.scenario_hash != first.scenario_hash) {
+      throw CampaignError("merge: " + dirs[i] + " was flown from another scenario than " + dirs.front() +
+                          " (resolved scenario hash " + m.scenario_hash + ", not " + first.scenario_hash +
+                          "): an edited scenario file or other --set overrides");
+    }
+    if (m.auvlos_version != first.auvlos_version) {
+      throw CampaignError("merge: " + dirs[i] + " was flown by auvlos " + m.auvlos_version + ", " + dirs.front() +
+                          " by " + first.auvlos_version);
+    }
     if (identity(m) != common) {
       throw CampaignError("merge: " + dirs[i] + " is from another campaign (scenario, runs, seed, overrides or "
                           "variation differ from " + dirs.front() + ")");

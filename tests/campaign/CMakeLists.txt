@@ -45,3 +45,19 @@ add_test(NAME auvcampaign_output_folder_is_a_file
 add_test(NAME auvcampaign_hostile_names_and_concurrent_runs
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:auvcampaign> -DMODE=hostile -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${check})
+if(EXISTS /usr/bin/python3)
+  add_test(NAME auvcampaign_sigterm_keeps_runs_resume_threads_progress
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_resume.py $<TARGET_FILE:auvcampaign> ${scenario}
+                   ${CMAKE_CURRENT_BINARY_DIR}/resume)
+  set_tests_properties(auvcampaign_sigterm_keeps_runs_resume_threads_progress PROPERTIES TIMEOUT 300)
+endif()
+# A real single-node Slurm (munged, slurmctld, slurmd started and stopped by the test): the
+# job array of docs/slurm/ and its merge equal the unsharded run. Skipped, saying why, where
+# the Slurm or MUNGE programs are missing (cmake/deps.sh slurm installs them).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME auvcampaign_slurm_array_and_merge_equal_unsharded
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.py $<TARGET_FILE:auvcampaign> ${scenario}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+  set_tests_properties(auvcampaign_slurm_array_and_merge_equal_unsharded PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 400 RUN_SERIAL TRUE)
+endif()

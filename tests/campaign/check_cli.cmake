@@ -6,7 +6,9 @@
 #   leave one campaign's whole files (the second is refused with 3, or runs after the first)
 # cmake -DEXE=auvcampaign -DMODE=merge -DSCENARIO=file -DWORK=dir -P check_cli.cmake
 #   a short campaign run whole and as two shards: the merged kpi.csv and summary.json equal
-#   the whole run's byte for byte, and a merge of one shard of two exits 2
+#   the whole run's byte for byte (every run fails at its time limit: still exit 0, 1 with
+#   --fail-on-failed-runs); a merge of one shard of two, or with a shard flown from an edited
+#   scenario file of the same name, exits 2
 if(MODE STREQUAL "bad")
   if(NOT DEFINED CODE)
     set(CODE 2)
@@ -33,8 +35,8 @@ elseif(MODE STREQUAL "hostile")
                            "waypoints: [[0, 0, 5], [60, 0, 5]]\nsim: {t_max_s: 5}\n")
   execute_process(COMMAND ${EXE} s.yaml --runs 2 --threads 1 --quiet WORKING_DIRECTORY ${dir}
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
-  if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "hostile-name campaign exited '${rc}' (expected 1, the time limit): ${err}")
+  if(NOT rc EQUAL 0)  # every run ends at the time limit: results, the campaign ran
+    message(FATAL_ERROR "hostile-name campaign exited '${rc}' (expected 0): ${err}")
   endif()
   foreach(pwned PWNED PWNED2 PWNED3 PWNED4)
     if(EXISTS ${dir}/${pwned} OR EXISTS ${dir}/out/${pwned})
@@ -56,10 +58,10 @@ elseif(MODE STREQUAL "hostile")
   set(args s.yaml --runs 40 --threads 1 --quiet --no-plots --out ${dir}/shared)
   execute_process(COMMAND ${EXE} ${args} COMMAND ${EXE} ${args} WORKING_DIRECTORY ${dir}
                   RESULTS_VARIABLE codes ERROR_VARIABLE err)
-  list(FIND codes 1 first_ok)
-  list(FILTER codes EXCLUDE REGEX "^(1|3)$")
+  list(FIND codes 0 first_ok)
+  list(FILTER codes EXCLUDE REGEX "^(0|3)$")
   if(first_ok EQUAL -1 OR codes)
-    message(FATAL_ERROR "concurrent campaigns: exit codes not 1 and 1-or-3: ${err}")
+    message(FATAL_ERROR "concurrent campaigns: exit codes not 0 and 0-or-3: ${err}")
   endif()
   file(STRINGS ${dir}/shared/kpi.csv rows)
   list(LENGTH rows n)
@@ -78,14 +80,36 @@ elseif(MODE STREQUAL "merge")
     list(GET run 1 shard)
     execute_process(COMMAND ${EXE} ${common} --shard ${shard} --out ${WORK}/cli_${dir} RESULT_VARIABLE rc
                     ERROR_VARIABLE err)
-    if(NOT rc EQUAL 1)  # 20 s is too short to complete: every run ends at the time limit
-      message(FATAL_ERROR "campaign ${dir} exited '${rc}' (expected 1): ${err}")
+    if(NOT rc EQUAL 0)  # 20 s is too short to complete: every run ends at the time limit, a result
+      message(FATAL_ERROR "campaign ${dir} exited '${rc}' (expected 0): ${err}")
     endif()
   endforeach()
   execute_process(COMMAND ${EXE} merge ${WORK}/cli_shard1 ${WORK}/cli_shard0 --out ${WORK}/cli_merged --no-plots
                           --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "merge exited '${rc}' (expected 0): ${err}")
+  endif()
+  execute_process(COMMAND ${EXE} merge ${WORK}/cli_shard1 ${WORK}/cli_shard0 --out ${WORK}/cli_merged_strict
+                          --no-plots --quiet --fail-on-failed-runs RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 1)
-    message(FATAL_ERROR "merge exited '${rc}' (expected 1): ${err}")
+    message(FATAL_ERROR "merge with --fail-on-failed-runs of failed runs exited '${rc}' (expected 1): ${err}")
+  endif()
+  # Shard 1 again, from an edited copy of the scenario (same name, same flags): refused.
+  file(REMOVE_RECURSE ${WORK}/cli_edited ${WORK}/cli_shard1_edited)
+  file(READ ${SCENARIO} text)
+  string(REPLACE "lookahead_m: 15" "lookahead_m: 16" edited "${text}")
+  if(edited STREQUAL text)
+    message(FATAL_ERROR "the scenario has no 'lookahead_m: 15' to edit")
+  endif()
+  get_filename_component(name ${SCENARIO} NAME)
+  file(WRITE ${WORK}/cli_edited/${name} "${edited}")
+  list(REMOVE_AT common 0)
+  execute_process(COMMAND ${EXE} ${WORK}/cli_edited/${name} ${common} --shard 1/2 --out ${WORK}/cli_shard1_edited
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  execute_process(COMMAND ${EXE} merge ${WORK}/cli_shard0 ${WORK}/cli_shard1_edited --out ${WORK}/cli_bad_edited
+                          --quiet --no-plots RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "was flown from another scenario")
+    message(FATAL_ERROR "merge of a shard of an edited scenario: exit '${rc}' (expected 2), stderr: ${err}")
   endif()
   foreach(f kpi.csv summary.json campaign.json)
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/cli_whole/${f} ${WORK}/cli_merged/${f}

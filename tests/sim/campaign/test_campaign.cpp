@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -246,10 +247,7 @@ TEST_CASE("a campaign gives the same KPI table for one and two threads and for m
 
   // Whole campaign on disk, then the same campaign as three shards merged.
   const auto whole_dir = freshDir("whole");
-  sim::CampaignManifest manifest;
-  manifest.scenario = base.name;
-  manifest.config = config;
-  manifest.overrides = {"sim.t_max_s=40"};
+  const sim::CampaignManifest manifest = sim::manifestOf(base, config, {"sim.t_max_s=40"}, sim::Shard{});
   sim::writeCampaign(whole_dir.string(), manifest, single, true);
 
   std::vector<std::string> shard_dirs;
@@ -276,9 +274,53 @@ TEST_CASE("a campaign gives the same KPI table for one and two threads and for m
   CHECK_THROWS_AS(sim::mergeShards({shard_dirs[0], shard_dirs[0], shard_dirs[1]}), sim::CampaignError);
   CHECK_THROWS_AS(sim::mergeShards({shard_dirs[0], shard_dirs[1], shard_dirs[2], whole_dir.string()}),
                   sim::CampaignError);
+  // A shard flown from another resolved scenario of the same name is refused, naming it.
+  sim::Scenario edited = base;
+  edited.mission.guidance.lookahead_h_m += 1.0;
+  sim::CampaignManifest other = sim::manifestOf(edited, config, {"sim.t_max_s=40"}, sim::Shard{1, 3});
+  CHECK(other.scenario == manifest.scenario);
+  CHECK(other.scenario_hash != manifest.scenario_hash);
+  const auto edited_dir = freshDir("edited");
+  sim::writeCampaign(edited_dir.string(), other, sim::runCampaign(edited, config, [] {
+                       sim::CampaignRunOptions o;
+                       o.shard = sim::Shard{1, 3};
+                       return o;
+                     }()),
+                     false);
+  CHECK_THROWS_WITH(sim::mergeShards({shard_dirs[0], edited_dir.string(), shard_dirs[2]}),
+                    Catch::Matchers::Contains("was flown from another scenario"));
+  std::filesystem::remove_all(edited_dir);
   for (const auto& d : {whole_dir.string(), merged_dir.string(), shard_dirs[0], shard_dirs[1], shard_dirs[2]}) {
     std::filesystem::remove_all(d);
   }
+}
+
+TEST_CASE("a resumed shard flies only the runs it lacks and gives the same table", "[campaign]") {
+  const sim::Scenario base = shortThreeWp();
+  const sim::CampaignConfig config = smallCampaign();
+  const std::vector<sim::KpiRow> all = sim::runCampaign(base, config);
+  sim::CampaignRunOptions resumed;
+  for (std::size_t i = 0; i < all.size(); i += 2) {
+    resumed.done.push_back(all[i]);  // every other run kept, out of order
+  }
+  std::swap(resumed.done.front(), resumed.done.back());
+  std::vector<std::size_t> flown;
+  resumed.on_row = [&](const sim::KpiRow& r) { flown.push_back(r.draw.run); };
+  CHECK(sim::toKpiCsv(sim::runCampaign(base, config, resumed)) == sim::toKpiCsv(all));
+  std::sort(flown.begin(), flown.end());
+  std::vector<std::size_t> odd;
+  for (std::size_t i = 1; i < all.size(); i += 2) {
+    odd.push_back(i);
+  }
+  CHECK(flown == odd);
+  // Kept rows read back from the lines written as runs finished, a cut last line dropped.
+  std::string text = sim::kpiCsvHeader() + "\n";
+  for (const auto& r : resumed.done) {
+    text += sim::toKpiCsvLine(r);
+  }
+  CHECK(sim::parseKeptRows(text + "3,99", "kept", config, sim::Shard{}).size() == resumed.done.size());
+  CHECK_THROWS_AS(sim::parseKeptRows(text + sim::toKpiCsvLine(all[0]), "kept", config, sim::Shard{}),
+                  sim::CampaignError);  // a run twice
 }
 
 TEST_CASE("a campaign without runs is refused", "[campaign]") {

@@ -108,10 +108,21 @@ struct KpiRow {
   double final_position_error_m{0.0};    ///< distance from the end point at the end [m]
 };
 
+/// Worker threads when none are asked for: the CPUs of this process's affinity mask (what a
+/// batch system such as Slurm, or `taskset`, allots), at most SLURM_CPUS_PER_TASK where
+/// that is set to a positive number; at least 1.
+unsigned defaultThreads() noexcept;
+
 /// How runCampaign runs.
 struct CampaignRunOptions {
-  unsigned threads{0};   ///< worker threads; 0 = std::thread::hardware_concurrency()
+  unsigned threads{0};   ///< worker threads; 0 = defaultThreads()
   Shard shard{};         ///< which slice of the campaign to run
+  /// Rows of this shard already flown (a resumed shard): their runs are not flown again and
+  /// the rows are returned in their places, as if flown now.
+  std::vector<KpiRow> done;
+  /// Called with each row as its run finishes (in finish order, one call at a time), so a
+  /// caller can keep it at once: a shard stopped or killed later keeps its finished runs.
+  std::function<void(const KpiRow&)> on_row;
   /// Called after each finished run with (runs done, runs in this shard); from worker
   /// threads, one call at a time.
   std::function<void(std::size_t, std::size_t)> progress;
@@ -127,6 +138,9 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
 
 /// Header line of the KPI CSV (without the newline).
 const std::string& kpiCsvHeader();
+
+/// One line of the KPI CSV (with its newline).
+std::string toKpiCsvLine(const KpiRow& row);
 /// The KPI CSV: header and one line per row.
 std::string toKpiCsv(const std::vector<KpiRow>& rows);
 /// Parse a KPI CSV written by toKpiCsv. @throws CampaignError naming origin and line.
@@ -169,11 +183,17 @@ std::string toJson(const CampaignSummary& s, const std::string& scenario_name, c
 /// What a campaign output folder says about itself (campaign.json).
 struct CampaignManifest {
   std::string scenario;            ///< scenario name
+  std::string scenario_hash;       ///< scenarioHash() of the resolved scenario (loader.hpp)
+  std::string auvlos_version;      ///< toolVersion() of the tool that flew it
   CampaignConfig config{};         ///< runs, seed, variation
   std::vector<std::string> overrides;  ///< --set overrides applied to the scenario
   Shard shard{};                   ///< slice held by this folder (0/1 for a whole campaign)
 };
 
+/// The manifest of a campaign of `scenario` (as loaded, after the overrides): its name, the
+/// hash of its resolved form and this tool's version, and the rest as given.
+CampaignManifest manifestOf(const Scenario& scenario, const CampaignConfig& config,
+                            const std::vector<std::string>& overrides, const Shard& shard);
 std::string toJson(const CampaignManifest& m);
 /// @throws CampaignError naming the file when it is missing or malformed
 CampaignManifest readManifest(const std::string& path);
@@ -183,8 +203,16 @@ CampaignManifest readManifest(const std::string& path);
 void writeCampaign(const std::string& dir, const CampaignManifest& manifest, const std::vector<KpiRow>& rows,
                    bool summary);
 
+/// The rows of a shard that a stopped or killed run of it kept (the KPI CSV lines written as
+/// each run finished, any order; a last line cut short by the kill is dropped), checked
+/// against the campaign: every row a run of `shard` with its seed, each run once.
+/// @throws CampaignError naming origin and line
+std::vector<KpiRow> parseKeptRows(const std::string& text, const std::string& origin, const CampaignConfig& config,
+                                  const Shard& shard);
+
 /// Read shard folders and combine them into the whole campaign: every shard 0..N-1 exactly
-/// once, the same scenario, config and overrides, every run index present once.
+/// once, the same resolved scenario (hash), tool version, config and overrides, every run
+/// index present once.
 /// @return the whole campaign's manifest (shard 0/1) and rows in run order
 /// @throws CampaignError saying what does not fit
 std::pair<CampaignManifest, std::vector<KpiRow>> mergeShards(const std::vector<std::string>& dirs);
