@@ -123,6 +123,9 @@ stage_firmware() {
     build "$preset"
     run_ctest "$BUILD_ROOT/$preset"
   done
+  # The docs' firmware tables are those figures (cmake/figures.py writes them; here it checks).
+  python3 cmake/figures.py --check --build-root "$BUILD_ROOT" ||
+    fail "the firmware figure tables of README.md / apps/firmware/README.md are stale: python3 cmake/figures.py"
 }
 
 # clang-tidy over the release build's own translation units (library, simulator, apps; every

@@ -374,6 +374,11 @@ PyRunResult runOne(const ScenarioHandle& h, bool log, const py::object& out_dir,
         log, write_csv ? std::make_unique<sim::CsvLog>(*dir + "/log.csv") : nullptr);
     result = sim::runScenario(s, *observer);
     observer->commitCsv();
+    if (write_csv || write_summary) {  // the resolved scenario, for the plots (plot_run.py)
+      sim::AtomicFile file(*dir + "/scenario.json");
+      file.stream() << sim::resolvedScenarioJson(s, result.path_ned_m);
+      file.commit();
+    }
     if (write_summary) {
       sim::AtomicFile file(*dir + "/summary.json");
       file.stream() << sim::toJson(result.summary);
@@ -646,8 +651,8 @@ no lines, so a message reads "<dict>: key 'guidance.lookahead_m': must be > 0 (g
 Fly a scenario to its end (the loop of auvsim), with the GIL released.
 
 log: keep the log as NumPy columns (RunResult.log). out_dir: also write log.csv (unless
-csv=False) and summary.json (unless summary_json=False) there, byte for byte what auvsim writes;
-nothing is written without it. Raises ValueError when the scenario does not fit the core.)doc");
+csv=False) and summary.json (unless summary_json=False) there, byte for byte what auvsim writes,
+with scenario.json, the resolved scenario plot_run.py draws from; nothing is written without it. Raises ValueError when the scenario does not fit the core.)doc");
 
   py::class_<PyCampaignResult>(m, "CampaignResult", "The outcome of run_campaign().")
       .def_readonly("kpi", &PyCampaignResult::kpi, "dict {kpi.csv column: 1-D array}, rows in run order")
