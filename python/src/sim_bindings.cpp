@@ -394,6 +394,11 @@ PyRunResult runOne(const ScenarioHandle& h, bool log, const py::object& out_dir,
         log, write_csv ? std::make_unique<sim::CsvLog>(*dir + "/log.csv") : nullptr);
     result = sim::runScenario(s, *observer);
     observer->commitCsv();
+    if (write_csv || write_summary) {  // the resolved scenario, for the plots (plot_run.py)
+      sim::AtomicFile file(*dir + "/scenario.json");
+      file.stream() << sim::resolvedScenarioJson(s, result.path_ned_m);
+      file.commit();
+    }
     if (write_summary) {
       sim::AtomicFile file(*dir + "/summary.json");
       file.stream() << sim::toJson(result.summary);
@@ -501,11 +506,7 @@ PyCampaignResult campaign(const ScenarioHandle& h, std::size_t runs, std::uint64
   out.summary = whole ? py::object(campaignSummaryDict(sim::summarise(rows))) : py::none();
   if (!out_dir.is_none()) {
     const std::string dir = pathText(out_dir);
-    sim::CampaignManifest manifest;
-    manifest.scenario = h.scenario.name;
-    manifest.config = config;
-    manifest.overrides = h.overrides;
-    manifest.shard = options.shard;
+    const sim::CampaignManifest manifest = sim::manifestOf(h.scenario, config, h.overrides, options.shard);
     py::gil_scoped_release nogil;
     sim::writeCampaign(dir, manifest, rows, whole);
     out.out_dir = dir;
@@ -670,8 +671,8 @@ no lines, so a message reads "<dict>: key 'guidance.lookahead_m': must be > 0 (g
 Fly a scenario to its end (the loop of auvsim), with the GIL released.
 
 log: keep the log as NumPy columns (RunResult.log). out_dir: also write log.csv (unless
-csv=False) and summary.json (unless summary_json=False) there, byte for byte what auvsim writes;
-nothing is written without it. Raises ValueError when the scenario does not fit the core.)doc");
+csv=False) and summary.json (unless summary_json=False) there, byte for byte what auvsim writes,
+with scenario.json, the resolved scenario plot_run.py draws from; nothing is written without it. Raises ValueError when the scenario does not fit the core.)doc");
 
   py::class_<PyCampaignResult>(m, "CampaignResult", "The outcome of run_campaign().")
       .def_readonly("kpi", &PyCampaignResult::kpi, "dict {kpi.csv column: 1-D array}, rows in run order")
