@@ -79,7 +79,7 @@ def test_file_messages_name_file_and_line(three_wp_path, tmp_path):
     msg = message(auvlos.load_scenario, bad)
     line = next(i for i, ln in enumerate(bad.read_text().splitlines(), 1) if "lookahead_m: -15" in ln)
     assert msg == f"{bad}:{line}: key 'guidance.lookahead_m': must be > 0 (got -15)"
-    assert message(auvlos.load_scenario, tmp_path / "none.yaml") == f"{tmp_path / 'none.yaml'}: cannot open the scenario file"
+    assert message(auvlos.load_scenario, tmp_path / "none.yaml") == f"{tmp_path / 'none.yaml'}: cannot open the scenario file: No such file or directory"
 
 
 def test_override_messages_are_auvsims(three_wp_path):
@@ -119,4 +119,4 @@ def test_numpy_values_are_taken_as_numbers():
     same = auvlos.scenario_from_dict(dict(BASE, guidance={"law": "los", "lookahead_m": 15, "lookahead_vertical_m": 1.3}))
     assert auvlos.run(s, log=False).summary["path_length_m"] == auvlos.run(same, log=False).summary["path_length_m"]
     msg = message(auvlos.scenario_from_dict, dict(BASE, sim={"dt_s": np.float32(-0.5)}))
-    assert msg == "<dict>: key 'sim.dt_s': must be (0, 1] (got -0.5)"
+    assert msg == "<dict>: key 'sim.dt_s': must be [0.0001, 1] (got -0.5)"

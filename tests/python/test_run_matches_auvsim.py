@@ -57,8 +57,8 @@ def assert_log_equals_csv(log, header, rows):
 
 
 def assert_summary_equals_json(summary, json_summary):
-    """The dict holds full doubles; summary.json writes them with 9 significant digits (null
-    for NaN), integers and bools as they are."""
+    """The dict holds full doubles; summary.json writes them rounded to 9 significant digits
+    (JSON numbers, so 0 reads 0.0; null for NaN), integers and bools as they are."""
     assert set(summary) == set(json_summary)
     for key, want in json_summary.items():
         if key in WALL_CLOCK_KEYS:
@@ -71,7 +71,7 @@ def assert_summary_equals_json(summary, json_summary):
         elif isinstance(got, int):
             assert str(got) == want, (key, got, want)
         else:
-            assert isinstance(got, float) and csv_cell(got, np.dtype(float)) == want, (key, got, want)
+            assert isinstance(got, float) and float(csv_cell(got, np.dtype(float))) == float(want), (key, got, want)
 
 
 def test_three_wp_log_and_summary_equal_auvsim(tmp_path, auvsim, three_wp_path):
@@ -134,4 +134,5 @@ def test_log_false_keeps_only_the_summary(tmp_path, three_wp_path):
     result = auvlos.run(auvlos.load_scenario(three_wp_path), log=False, out_dir=tmp_path, csv=False)
     assert result.log is None
     assert result.reached and result.summary["waypoints_reached"] == 3
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["summary.json"]
+    # No log; the summary and, as auvsim writes it with any output, the resolved scenario.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scenario.json", "summary.json"]
