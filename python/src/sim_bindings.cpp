@@ -664,7 +664,7 @@ with scenario.json, the resolved scenario plot_run.py draws from; nothing is wri
   m.def("run_campaign", &campaign, py::arg("scenario"), py::kw_only(), py::arg("runs"), py::arg("seed") = 1,
         py::arg("threads") = 0, py::arg("shard") = py::none(), py::arg("variation") = py::none(),
         py::arg("out_dir") = py::none(), py::arg("progress") = py::none(), R"doc(
-A Monte-Carlo campaign (docs/campaigns.md), the runs spread over threads (0: all cores) with the
+A Monte-Carlo campaign (docs/campaigns.md), the runs spread over threads (0: the CPUs of the affinity mask, at most SLURM_CPUS_PER_TASK) with the
 GIL released; the same rows as auvcampaign for the same scenario, runs and seed.
 
 shard: "K/N" or (K, N). variation: dict of CampaignVariation ranges (position_m, depth_m,
