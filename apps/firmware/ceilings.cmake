@@ -8,7 +8,9 @@
 # Raised with the Mission (one object for every front end): the tick now includes the
 # navigation-health check (two distances and a copy of the sample per tick) and the core the
 # line and orbit vector fields. Measured then (M4 / M7): .text 30336 / 32448 B, tick mean
-# 2351 / 2660 and worst 2784 / 3265 instructions, painted stack 728 / 1120 B.
+# 2351 / 2660 and worst 2784 / 3265 instructions, painted stack 728 / 1120 B. The phased
+# divergence monitor then took M7's largest frame (Mission::setParams) to 1904 B and its
+# painted stack to 1192 B.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_core_text_bytes 33400)
@@ -25,7 +27,7 @@ set(AUVLOS_FW_CEILING_m7_core_text_bytes 35700)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
-set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 1900)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1152)
+set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2100)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1310)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3600)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2930)
