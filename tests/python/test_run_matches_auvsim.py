@@ -64,6 +64,11 @@ def assert_summary_equals_json(summary, json_summary):
         if key in WALL_CLOCK_KEYS:
             continue
         got = summary[key]
+        if isinstance(want, list):  # the per-waypoint records: each a dict of the same kinds
+            assert isinstance(got, list) and len(got) == len(want), key
+            for g, w in zip(got, want):
+                assert_summary_equals_json(g, w)
+            continue
         if want is None:
             assert isinstance(got, float) and math.isnan(got), key
         elif isinstance(got, bool) or isinstance(got, str):
