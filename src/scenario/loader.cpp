@@ -1136,19 +1136,72 @@ std::string stemOf(const std::string& path) {
 }
 
 /// The one YAML document of the text; several documents, or text after `...`, are refused.
+/// The 1-based line where a second YAML document starts, or 0 when the text holds one.
+/// A line that begins with `---` or `...` followed by a space, a tab or its end is a document
+/// marker wherever it stands (YAML 1.2 forbids such a line inside any scalar), so the text can
+/// be scanned line by line: one `---` before any content is allowed; any further `---`, and
+/// any content after a `...`, starts a second document. (yaml-cpp's LoadAll is not used: it
+/// loops without end on some malformed inputs, which fuzzing found.)
+int secondDocumentLine(const std::string& text) {
+  const auto isMarker = [](const std::string& line, const char* marker) {
+    return line.compare(0, 3, marker) == 0 &&
+           (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+  };
+  const auto isContent = [](const std::string& line) {
+    const auto first = line.find_first_not_of(" \t\r");
+    return first != std::string::npos && line[first] != '#';
+  };
+  bool content = false;
+  bool ended = false;
+  int line_no = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string line = text.substr(start, end - start);
+    ++line_no;
+    if (isMarker(line, "---")) {
+      if (content || ended) {
+        // The second document's first content line (the marker's own line if it has content
+        // or nothing follows), as a parser would report it.
+        if (isContent(line.substr(3))) {
+          return line_no;
+        }
+        for (std::size_t at = end + 1, n = line_no + 1; at < text.size(); ++n) {
+          const std::size_t stop = std::min(text.find('\n', at), text.size());
+          if (isContent(text.substr(at, stop - at))) {
+            return static_cast<int>(n);
+          }
+          at = stop + 1;
+        }
+        return line_no;
+      }
+      content = isContent(line.substr(3));
+    } else if (isMarker(line, "...")) {
+      ended = true;
+      if (isContent(line.substr(3))) {
+        return line_no;
+      }
+    } else if (isContent(line)) {
+      if (ended) {
+        return line_no;
+      }
+      content = content || line[0] != '%';  // directives come before the document
+    }
+    start = end + 1;
+  }
+  return 0;
+}
+
 Node parseYaml(const std::string& text, const std::string& origin) {
-  std::vector<Node> docs;
+  if (const int line = secondDocumentLine(text); line > 0) {
+    throw ScenarioError(origin + ":" + std::to_string(line) +
+                        ": a second YAML document (after '---' or '...'); a scenario file holds one document");
+  }
   try {
-    docs = YAML::LoadAll(text);
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + printable(e.msg));
   }
-  if (docs.size() > 1) {
-    const int line = nodeLine(docs[1]);
-    throw ScenarioError(origin + ":" + std::to_string(line > 0 ? line : 1) +
-                        ": a second YAML document (after '---' or '...'); a scenario file holds one document");
-  }
-  return docs.empty() ? Node() : docs.front();
 }
 
 }  // namespace

@@ -1,0 +1,3 @@
+# error class: fracti
+ ,0]]5sim2
+  seed: 1.5
