@@ -1166,10 +1166,11 @@ int secondDocumentLine(const std::string& text) {
         if (isContent(line.substr(3))) {
           return line_no;
         }
-        for (std::size_t at = end + 1, n = line_no + 1; at < text.size(); ++n) {
+        int n = line_no + 1;
+        for (std::size_t at = end + 1; at < text.size(); ++n) {
           const std::size_t stop = std::min(text.find('\n', at), text.size());
           if (isContent(text.substr(at, stop - at))) {
-            return static_cast<int>(n);
+            return n;
           }
           at = stop + 1;
         }
@@ -1276,7 +1277,8 @@ std::string resolvedScenarioJson(const Scenario& s, const std::vector<Vec3<doubl
 std::string scenarioHash(const Scenario& s) {
   const std::string text = resolvedTree(s).dump(-1, ' ', false, Json::error_handler_t::replace);
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a, 64 bit
-  for (const unsigned char c : text) {
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
     h = (h ^ c) * 1099511628211ULL;
   }
   char buf[17];
