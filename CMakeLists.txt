@@ -76,6 +76,12 @@ target_include_directories(auvlos_c PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(auvlos_c PRIVATE auvlos::core)
 target_compile_options(auvlos_c PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
+# Clang's -fsanitize=function (part of -fsanitize=undefined) makes every indirect call refer to
+# the C++ runtime's type info (__cxxabiv1::__function_type_info), which a C program does not
+# link; the sanitizer build leaves that one check out of the C API so a C-only consumer links.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*(undefined|function)")
+  target_compile_options(auvlos_c PRIVATE -fno-sanitize=function)
+endif()
 # The library calls sin, atan2, tanh...: libm is in its link interface, so a pure-C program
 # linking auvlos::c (built or installed) links.
 if(NOT MSVC)

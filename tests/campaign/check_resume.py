@@ -28,12 +28,15 @@ def main(argv):
     exe, scenario, work = argv
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    common = [exe, scenario, "--runs", "100", "--seed", "5", "--no-plots"]
+    # 40 runs of 60 s: enough for progress at 10 % steps and a stop well before the end, and
+    # quick in the sanitizer build too (about 100 runs are flown in all).
+    runs = 40
+    common = [exe, scenario, "--runs", str(runs), "--seed", "5", "--set", "sim.t_max_s=60", "--no-plots"]
 
     whole = os.path.join(work, "whole")
     r = subprocess.run(common + ["--threads", "2", "--out", whole], capture_output=True, text=True)
     check(r.returncode == 0, f"whole campaign: exit {r.returncode}: {r.stderr}")
-    check("auvcampaign: 50/100 runs (50 %)" in r.stderr and "auvcampaign: 100/100 runs (100 %)" in r.stderr,
+    check(f"auvcampaign: {runs // 2}/{runs} runs (50 %)" in r.stderr and f"auvcampaign: {runs}/{runs} runs (100 %)" in r.stderr,
           f"no progress lines on a stderr that is not a terminal:\n{r.stderr}")
     check(not os.path.exists(os.path.join(whole, "kpi.partial.csv")), "kpi.partial.csv left in a finished campaign")
 
@@ -51,14 +54,15 @@ def main(argv):
     kept = os.path.join(part, "kpi.partial.csv")
     with open(kept, encoding="utf-8") as f:
         rows = f.read().splitlines()[1:]
-    check(10 <= len(rows) < 100, f"the stopped campaign kept {len(rows)} runs")
+    check(runs // 10 <= len(rows) < runs, f"the stopped campaign kept {len(rows)} of {runs} runs")
     check(not os.path.exists(os.path.join(part, "kpi.csv")), "a stopped campaign wrote kpi.csv")
     # A later SIGKILL cuts a line short: the resume drops it.
     with open(kept, "a", encoding="utf-8") as f:
         f.write("99,12345,0.1")
 
     # --resume with another campaign's command is refused; with the same it completes.
-    r = subprocess.run([exe, scenario, "--runs", "100", "--seed", "6", "--no-plots", "--out", part, "--resume"],
+    r = subprocess.run([exe, scenario, "--runs", str(runs), "--seed", "6", "--set", "sim.t_max_s=60", "--no-plots",
+                        "--out", part, "--resume"],
                        capture_output=True, text=True)
     check(r.returncode == 2 and "another campaign" in r.stderr, f"resume of another campaign: {r.returncode} {r.stderr}")
     r = subprocess.run(common + ["--threads", "2", "--out", part, "--resume"], capture_output=True, text=True)
