@@ -17,18 +17,17 @@
 /// Output (OUT_DIR): grid_*.csv (one row per node, x outer, y inner), streamline_*.csv and
 /// fields.json with the parameters and the points to mark. Exit 0 on success, 2 on a bad
 /// command line, 3 for an output that cannot be written, 1 when a field refuses its parameters.
+/// Outputs as in every auvlos tool (docs/exit-codes.md): OUT_DIR is created and locked for
+/// the run, and each file is written to a unique temporary renamed over it when complete, so
+/// a failed or concurrent run never leaves a half-written or interleaved file.
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -39,6 +38,9 @@
 #include "auvlos/field/potential_field.hpp"
 #include "auvlos/field/potential_terms.hpp"
 #include "auvlos/planner/field_planner.hpp"
+#include "auvlos/sim/log/atomic_file.hpp"
+#include "auvlos/sim/log/exit_codes.hpp"
+#include "auvlos/sim/log/output_dir.hpp"
 #include "auvlos/status.hpp"
 #include "auvlos/types.hpp"
 
@@ -47,9 +49,9 @@ namespace {
 using auvlos::Status;
 using Vec3 = auvlos::Vec3<double>;
 
-constexpr int kExitFieldError = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitOutputError = 3;  // docs/exit-codes.md
+constexpr int kExitFieldError = 1;  // a field refused its parameters (a bug: they are fixed)
+using auvlos::sim::kExitBadInput;
+using auvlos::sim::kExitOutputError;
 
 const char* const kHelp = R"(Writes
   OUT_DIR/grid_attractive.csv      x_m,y_m,U_att            (seed Fig. 1)
@@ -110,16 +112,6 @@ constexpr double kStreamStepM = 1.0;           // streamline step at unit speed 
 constexpr int kStreamSteps = 320;
 const std::array<Vec3, 4> kStreamStarts{Vec3{20, -95, 0}, Vec3{-40, -95, 0}, Vec3{-95, 15, 0}, Vec3{-95, 75, 0}};
 
-void makeDir(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
-  }
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-    throw std::runtime_error(dir + " is not a folder");
-  }
-}
-
 /// "%.9g" of a finite value; "nan" otherwise.
 std::string num(double v) {
   char buf[32];
@@ -127,33 +119,23 @@ std::string num(double v) {
   return buf;
 }
 
-/// A CSV file; throws when it cannot be written.
+/// A CSV file, complete at close() or not at all; throws sim::OutputError when it cannot be
+/// written.
 class Csv {
  public:
-  Csv(const std::string& path, const std::string& header) : path_(path), out_(path) {
-    if (!out_) {
-      throw std::runtime_error("cannot write " + path);
-    }
-    out_ << header << '\n';
-  }
+  Csv(const std::string& path, const std::string& header) : file_(path) { file_.stream() << header << '\n'; }
   void row(std::initializer_list<double> values) {
     bool first = true;
     for (const double v : values) {
-      out_ << (first ? "" : ",") << num(v);
+      file_.stream() << (first ? "" : ",") << num(v);
       first = false;
     }
-    out_ << '\n';
+    file_.stream() << '\n';
   }
-  void close() {
-    out_.close();
-    if (!out_) {
-      throw std::runtime_error("cannot write " + path_);
-    }
-  }
+  void close() { file_.commit(); }
 
  private:
-  std::string path_;
-  std::ofstream out_;
+  auvlos::sim::AtomicFile file_;
 };
 
 void expectOk(Status st, const char* what) {
@@ -354,18 +336,15 @@ void writeMetadata(const std::string& dir, const LocalMinimum& lm) {
                {"landmark_spacing_m", jsonNum(kLandmarkSpacingM)},
                {"approach_angle_rad", jsonNum(kLineApproachRad)},
                {"gain_per_m", jsonNum(kLineGainPerM)}};
-  std::ofstream out(dir + "/fields.json");
-  out << j.dump(2) << '\n';
-  out.close();
-  if (!out) {
-    throw std::runtime_error("cannot write " + dir + "/fields.json");
-  }
+  auvlos::sim::AtomicFile out(dir + "/fields.json");
+  out.stream() << j.dump(2) << '\n';
+  out.commit();
 }
 
 int run(int argc, char** argv) {
   std::string dir;
   CLI::App app{"Sample the potential fields and vector fields of auvlos on grids.", "auvfields"};
-  app.add_option("OUT_DIR", dir, "output folder (created; its parent must exist)")->required();
+  app.add_option("OUT_DIR", dir, "output folder (created with its parents, locked for the run)")->required();
   app.footer(kHelp);
   try {
     app.parse(argc, argv);
@@ -381,7 +360,7 @@ int run(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
-    makeDir(dir);
+    const auvlos::sim::OutputLock lock(dir);  // held until every file is written
     writeAttractive(dir);
     writeRepulsive(dir);
     const LocalMinimum lm = writeLocalMinimum(dir);
