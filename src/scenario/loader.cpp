@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "auvlos/sim/log/input_file.hpp"
@@ -1200,6 +1201,9 @@ Node parseYaml(const std::string& text, const std::string& origin) {
   }
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; its message says only "bad file"
+    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": sequences or maps nested " +
+                        std::to_string(e.depth()) + " levels deep, the parser's limit (a scenario needs a few)");
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + printable(e.msg));
   }

@@ -206,6 +206,7 @@ TEST_CASE("every file of the malformed corpus gives its one message with file li
       // Hostile or absurd input: refused before it can be misread, overflow or exhaust memory.
       {"multi_document.yaml", "multi_document.yaml:4: a second YAML document"},
       {"text_after_end.yaml", "text_after_end.yaml:4: a second YAML document"},
+      {"deep_nesting.yaml", "deep_nesting.yaml:3: sequences or maps nested 500 levels deep, the parser's limit"},
       {"name_path_separator.yaml", "name_path_separator.yaml:2: key 'name': must be usable as a folder name "
                                    "(out/<name>): it contains a path separator '/' at byte 2"},
       {"name_nul.yaml", "name_nul.yaml:2: key 'name': must not contain a NUL character (at byte 1)"},
