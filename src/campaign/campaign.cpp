@@ -582,7 +582,7 @@ void writeCampaign(const std::string& dir, const CampaignManifest& manifest, con
 std::vector<KpiRow> parseKeptRows(const std::string& text, const std::string& origin, const CampaignConfig& config,
                                   const Shard& shard) {
   const std::size_t end = text.rfind('\n');
-  const std::vector<KpiRow> rows = parseKpiCsv(end == std::string::npos ? text : text.substr(0, end + 1), origin);
+  std::vector<KpiRow> rows = parseKpiCsv(end == std::string::npos ? text : text.substr(0, end + 1), origin);
   const RunRange range = shardRange(config.runs, shard);
   std::set<std::size_t> seen;
   for (std::size_t i = 0; i < rows.size(); ++i) {
