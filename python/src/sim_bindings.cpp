@@ -2,6 +2,8 @@
 /// The simulator from Python: scenarios (file, YAML text, dict) with overrides, runs whose log
 /// comes back as NumPy columns, and campaigns with their KPI table (the plant: plant_bindings.cpp).
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -375,6 +377,44 @@ py::array_t<double> pathArray(const std::vector<Vec3<double>>& path) {
   return out;
 }
 
+/// Passes a run's events on to another observer and, about every 50 ms of wall time, takes the
+/// GIL to let Python handle a pending signal (Ctrl-C): when a handler raises, the run is stopped
+/// (RunOptions::stop) and the exception kept for the caller to raise.
+class SignalCheckingObserver : public sim::Observer {
+ public:
+  explicit SignalCheckingObserver(sim::Observer& inner) : inner_(inner) {}
+
+  void onStart(const sim::RunStart& start) override { inner_.onStart(start); }
+  void onFinish(const sim::RunResult& result) override { inner_.onFinish(result); }
+  void onSample(const sim::TickSample& sample) override {
+    inner_.onSample(sample);
+    const auto now = std::chrono::steady_clock::now();
+    if (stop_ != 0 || now - last_check_ < std::chrono::milliseconds(50)) {
+      return;
+    }
+    last_check_ = now;
+    const py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      error_ = std::make_exception_ptr(py::error_already_set());
+      stop_ = 1;
+    }
+  }
+
+  [[nodiscard]] sim::RunOptions options() const { return sim::RunOptions{&stop_}; }
+  /// Raise what a signal handler raised during the run, if anything (with the GIL held).
+  void rethrow() const {
+    if (error_) {
+      std::rethrow_exception(error_);
+    }
+  }
+
+ private:
+  sim::Observer& inner_;
+  volatile std::sig_atomic_t stop_{0};
+  std::exception_ptr error_;
+  std::chrono::steady_clock::time_point last_check_{std::chrono::steady_clock::now()};
+};
+
 PyRunResult runOne(const ScenarioHandle& h, bool log, const py::object& out_dir, bool csv, bool summary_json) {
   const sim::Scenario& s = h.scenario;
   std::optional<std::string> dir;
@@ -392,7 +432,12 @@ PyRunResult runOne(const ScenarioHandle& h, bool log, const py::object& out_dir,
     py::gil_scoped_release nogil;
     observer = std::make_unique<ColumnObserver>(
         log, write_csv ? std::make_unique<sim::CsvLog>(*dir + "/log.csv") : nullptr);
-    result = sim::runScenario(s, *observer);
+    SignalCheckingObserver checking(*observer);
+    result = sim::runScenario(s, checking, checking.options());
+    if (result.status == sim::MissionStatus::kInterrupted) {  // nothing written, as auvsim
+      const py::gil_scoped_acquire gil;
+      checking.rethrow();
+    }
     observer->commitCsv();
     if (write_csv || write_summary) {  // the resolved scenario, for the plots (plot_run.py)
       sim::AtomicFile file(*dir + "/scenario.json");
@@ -672,7 +717,9 @@ Fly a scenario to its end (the loop of auvsim), with the GIL released.
 
 log: keep the log as NumPy columns (RunResult.log). out_dir: also write log.csv (unless
 csv=False) and summary.json (unless summary_json=False) there, byte for byte what auvsim writes,
-with scenario.json, the resolved scenario plot_run.py draws from; nothing is written without it. Raises ValueError when the scenario does not fit the core.)doc");
+with scenario.json, the resolved scenario plot_run.py draws from; nothing is written without it. Raises ValueError when the scenario does not fit the core.
+Ctrl-C (any signal handler that raises) stops the run within about 50 ms of wall time and is
+raised here; nothing is written then.)doc");
 
   py::class_<PyCampaignResult>(m, "CampaignResult", "The outcome of run_campaign().")
       .def_readonly("kpi", &PyCampaignResult::kpi, "dict {kpi.csv column: 1-D array}, rows in run order")

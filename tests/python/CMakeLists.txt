@@ -14,7 +14,8 @@ set(AUVLOS_PYTEST_FILES
   test_module_docs
   test_example
   test_install
-  test_runs_release_the_gil)
+  test_runs_release_the_gil
+  test_run_interrupt)
 set(skip "")
 if(NOT TARGET auvlos_python)
   set(skip "the Python module is not built (AUVLOS_BUILD_PYTHON off, or no pybind11: cmake/deps.sh python)")
