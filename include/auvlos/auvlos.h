@@ -125,10 +125,12 @@ typedef struct auvlos_params {
   auvlos_switch_rule_t switch_rule;      /**< waypoint switching rule */
   auvlos_real_t switch_radius_m;         /**< R of the radius rules, < every leg [m] */
   auvlos_real_t default_speed_mps;       /**< speed of legs without their own, > 0 [m/s] */
-  auvlos_real_t max_track_error_m;       /**< divergence monitor: track error limit, > 0 [m] */
-  auvlos_real_t track_error_time_s;      /**< ... time above it before the flag, >= 0 [s] */
-  auvlos_real_t min_progress_mps;        /**< progress monitor: minimum along-track speed [m/s] */
-  auvlos_real_t progress_time_s;         /**< ... time below it before the flag, >= 0 [s] */
+  auvlos_real_t max_track_error_m;       /**< divergence monitor: track error limit, also the capture bound, > 0 [m] */
+  auvlos_real_t track_error_time_s;      /**< ... window over which an error above it must decrease, >= 0 [s] */
+  auvlos_real_t min_progress_mps;        /**< progress monitor: least mean gain of x_e - |e|, >= 0 [m/s] */
+  auvlos_real_t progress_time_s;         /**< ... its window once the leg is captured, >= 0 [s] */
+  auvlos_real_t approach_time_s;         /**< ... its window before capture and after a switch, >= 0 [s] */
+  auvlos_real_t transient_time_s;        /**< length of the post-switch transient phase, >= 0 [s] */
   /* control: selection */
   auvlos_heading_law_t heading_law;            /**< SMC or LQR heading */
   auvlos_vertical_control_t vertical_control;  /**< LOS pitch or depth hold */

@@ -95,6 +95,8 @@ void forEachReal(C& c, Params& p, F&& f) noexcept {
   f(c.track_error_time_s, g.divergence.track_error_time_s);
   f(c.min_progress_mps, g.divergence.min_progress_mps);
   f(c.progress_time_s, g.divergence.progress_time_s);
+  f(c.approach_time_s, g.divergence.approach_time_s);
+  f(c.transient_time_s, g.divergence.transient_time_s);
   f(c.heading_nomoto_gain_1ps, a.heading_smc.nomoto_gain_1ps);
   f(c.heading_nomoto_time_constant_s, a.heading_smc.nomoto_time_constant_s);
   f(c.heading_lambda_radps, a.heading_smc.lambda_radps);

@@ -207,9 +207,52 @@ static void badInput(void) {
   CHECK(strcmp(auvlos_status_string((auvlos_status_t)99), "unknown") == 0);
 }
 
+/* The divergence monitor's approach window through the C API: a vehicle that makes no
+ * progress 100 m off the first leg (stopped: surge 0, so its unchanging fixes are not stale
+ * to the navigation check) is flagged once the progress measure
+ * x_e - |e| has not gained min_progress_mps x approach_time_s over approach_time_s: after 20 s
+ * (200 ticks) with approach_time_s = 20 s, not within 100 s with the default 150 s. */
+static unsigned ticksUntilDiverged(const auvlos_params_t* p, unsigned max_ticks) {
+  auvlos_state_t s;
+  auvlos_output_t out;
+  auvlos_nav_t nav = navAt(30, -100, 5, 0);
+  unsigned k;
+  nav.surge_mps = 0;
+  CHECK(auvlos_init(&s) == AUVLOS_OK);
+  CHECK(auvlos_set_params(&s, p) == AUVLOS_OK);
+  CHECK(setUpMission(&s) == AUVLOS_OK);
+  for (k = 1; k <= max_ticks; ++k) {
+    CHECK(auvlos_step(&s, &nav, kDt, &out) == AUVLOS_OK);
+    if (out.diverged) {
+      return k;
+    }
+  }
+  return 0;
+}
+
+static void monitorWindows(void) {
+  auvlos_params_t p;
+  auvlos_state_t s;
+  unsigned k;
+  auvlos_default_params(&p);
+  CHECK(p.approach_time_s > (auvlos_real_t)100 && p.transient_time_s > (auvlos_real_t)0);
+  CHECK(ticksUntilDiverged(&p, 1000) == 0);
+  p.approach_time_s = 20;
+  k = ticksUntilDiverged(&p, 1000);
+  CHECK(k >= 195 && k <= 205);
+  CHECK(auvlos_init(&s) == AUVLOS_OK);
+  auvlos_default_params(&p);
+  p.approach_time_s = -1;
+  CHECK(auvlos_set_params(&s, &p) == AUVLOS_INVALID_PARAMETER);
+  auvlos_default_params(&p);
+  p.transient_time_s = (auvlos_real_t)NAN;
+  CHECK(auvlos_set_params(&s, &p) != AUVLOS_OK);
+}
+
 int main(void) {
   flyMission();
   badInput();
+  monitorWindows();
   printf("capi_mission: %d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;
 }
