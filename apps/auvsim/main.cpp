@@ -2,7 +2,9 @@
 /// auvsim: fly a YAML scenario through the REMUS 100 closed loop.
 /// Exit codes (docs/exit-codes.md): 0 mission completed, 1 mission failed, 2 bad input (no
 /// output touched), 3 the output could not be written.
+#include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -22,6 +24,7 @@
 #include "auvlos/sim/log/spawn.hpp"
 #include "auvlos/sim/log/summary.hpp"
 #include "auvlos/sim/log/tool_main.hpp"
+#include "auvlos/sim/plant/performance.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"
 
@@ -56,6 +59,7 @@ struct Options {
   bool no_summary{false};
   bool no_plots{false};
   bool quiet{false};
+  bool performance{false};
 };
 
 /// Parse the command line; exits 0 for --help and --print-keys, 2 for a bad command line.
@@ -76,6 +80,9 @@ Options parseArgs(int argc, char** argv) {
   app.add_flag("--no-summary", o.no_summary, "do not write summary.json");
   app.add_flag("--no-plots", o.no_plots, "do not run the plot hook");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
+  app.add_flag("--performance", o.performance,
+               "measure the scenario's vehicle open loop (steady speed at the rpm limit, full-rudder "
+               "turns at 1.3, 1.5, 2 m/s and speed_mps), print the figures and exit; flies no mission");
   app.add_flag_callback(
       "--print-keys",
       [] {
@@ -127,6 +134,25 @@ class RunFilesObserver : public sim::Observer {
   std::unique_ptr<sim::CsvLog> log_;
 };
 
+/// `--performance`: the vehicle's open-loop figures (performance.hpp), one line each.
+int printPerformance(const sim::Scenario& scenario) {
+  constexpr double kRadToDeg = 57.29577951308232;
+  const sim::Remus100Model model = sim::makeRemus100(scenario.vehicle.params);
+  const sim::SteadySpeed top = sim::measureSteadySpeed(model, model.params.rpm_limit);
+  std::printf("steady speed at the rpm limit %.0f rpm: %.3f m/s\n", top.rpm, top.speed_mps);
+  std::vector<double> speeds{1.3, 1.5, 2.0};
+  const double own = scenario.mission.guidance.default_speed_mps;
+  if (own <= top.speed_mps && std::find(speeds.begin(), speeds.end(), own) == speeds.end()) {
+    speeds.push_back(own);
+  }
+  for (const double u : speeds) {
+    const sim::SteadyTurn t = sim::measureFullRudderTurn(model, u);
+    std::printf("full rudder %.1f deg from %.2f m/s (%.0f rpm): %.2f deg/s, radius %.1f m, speed in the turn %.3f m/s\n",
+                t.rudder_rad * kRadToDeg, u, t.rpm, t.yaw_rate_radps * kRadToDeg, t.radius_m, t.speed_mps);
+  }
+  return sim::kExitCompleted;
+}
+
 int run(int argc, char** argv) {
   const Options opt = parseArgs(argc, argv);
   sim::Scenario scenario;
@@ -135,6 +161,9 @@ int run(int argc, char** argv) {
   } catch (const sim::ScenarioError& e) {
     sim::printError("", e.what());
     return sim::kExitBadInput;
+  }
+  if (opt.performance) {
+    return printPerformance(scenario);
   }
   const bool csv = !opt.no_csv && scenario.outputs.csv;
   const bool summary_json = !opt.no_summary && scenario.outputs.summary_json;

@@ -316,6 +316,9 @@ std::vector<T> parseList(const Node& n, const std::string& key, Context& ctx, co
   return out;
 }
 
+/// The speed commands' range, for a leg's `speed_mps` and the top-level `speed_mps` alike.
+Range speedCommandRange() { return openClosed(0.0, kMaxSpeedCommand_mps); }
+
 ScenarioWaypoint parseWaypoint(const Node& item, const std::string& key, Context& ctx) {
   ScenarioWaypoint wp;
   if (!item.IsMap()) {
@@ -325,7 +328,7 @@ ScenarioWaypoint parseWaypoint(const Node& item, const std::string& key, Context
   checkItemKeys(item, key, ctx, {"pos", "speed_mps"}, {"pos"});
   wp.pos_ned_m = parseVec3(item["pos"], key + ".pos", ctx);
   if (item["speed_mps"]) {
-    wp.speed_mps = parseNumber(item["speed_mps"], key + ".speed_mps", ctx, openClosed(0.0, 5.0));
+    wp.speed_mps = parseNumber(item["speed_mps"], key + ".speed_mps", ctx, speedCommandRange());
   }
   return wp;
 }
@@ -682,7 +685,7 @@ const std::vector<Entry>& schema() {
     t.push_back(number("path_field.depth_m", "m", closed(0, 100), AUVLOS_REF(path_field.depth_m), "depth held"));
     t.push_back(number("path_field.length_m", "m", positive(), AUVLOS_REF(path_field.length_m),
                        "mission ends after this distance flown along the path"));
-    t.push_back(number("speed_mps", "m/s", openClosed(0, 2.5), AUVLOS_REF(mission.guidance.default_speed_mps),
+    t.push_back(number("speed_mps", "m/s", speedCommandRange(), AUVLOS_REF(mission.guidance.default_speed_mps),
                        "desired surge speed u_d (legs without their own, and path_field missions)"));
     // guidance
     t.push_back(choice<LosLaw>("guidance.law", AUVLOS_REF(mission.guidance.horizontal.law),

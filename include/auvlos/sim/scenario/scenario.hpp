@@ -23,6 +23,15 @@
 
 namespace auvlos::sim {
 
+/// Fastest speed command a scenario may give, on a leg (`waypoints[i].speed_mps`) or for the
+/// mission (`speed_mps`) [m/s]. Derived from the plant: the REMUS 100's steady straight-run
+/// speed at its propeller limit (1525 rpm) is 2.554 m/s (`auvsim SCENARIO.yaml --performance`,
+/// checked in tests/sim/plant/test_performance.cpp); 2.5 m/s leaves the speed loop's feedback
+/// 33 rpm of headroom above the feed-forward (594.52 rpm/(m/s) x 2.5 + 5.48 = 1492 rpm).
+/// A vehicle made slower (`vehicle.rpm_limit`) shows an unreachable command as
+/// `propeller_saturated_s` in the summary.
+inline constexpr double kMaxSpeedCommand_mps = 2.5;
+
 /// Where the reference path comes from (exactly one per scenario).
 enum class PathSource : std::uint8_t {
   kWaypoints,  ///< `waypoints:` list flown by LOS guidance
