@@ -79,10 +79,14 @@ constexpr std::array<ColumnDoc, kCsvColumns.size()> kColumnDocs{{
     {"float64", "m/s", "navigation sample: sway v"},
     {"float64", "rad/s", "navigation sample: pitch rate q"},
     {"float64", "rad/s", "navigation sample: yaw rate r"},
+    {"int8", "-", "1 while the rudder command was at its limit"},
+    {"int8", "-", "1 while the stern-plane command was at its limit"},
+    {"int8", "-", "1 while the speed loop's propeller command was at the rpm limit"},
 }};
 
 constexpr std::size_t kSegmentColumn = 22;
 constexpr std::size_t kStatusColumn = 27;  // status, nav_health, nav_action: 27..29
+constexpr std::size_t kFlagColumn = 41;    // rudder, stern-plane, propeller saturation: 41..43
 
 /// Names of a text column, as codes into a small table (the names are the core's static ones).
 class NameColumn {
@@ -128,6 +132,9 @@ class ColumnObserver : public sim::Observer {
       col.reserve(n);
     }
     segment_.reserve(n);
+    for (auto& col : flags_) {
+      col.reserve(n);
+    }
     for (auto& col : names_) {
       col.reserve(n);
     }
@@ -174,6 +181,9 @@ class ColumnObserver : public sim::Observer {
                            n.surge_mps, n.sway_mps, n.pitch_rate_radps, n.yaw_rate_radps}) {
       num(v);
     }
+    flags_[0].push_back(static_cast<std::int8_t>(s.rudder_saturated ? 1 : 0));
+    flags_[1].push_back(static_cast<std::int8_t>(s.stern_plane_saturated ? 1 : 0));
+    flags_[2].push_back(static_cast<std::int8_t>(s.propeller_saturated ? 1 : 0));
   }
 
   void commitCsv() {
@@ -190,6 +200,8 @@ class ColumnObserver : public sim::Observer {
         out[kCsvColumns[c]] = adopt(std::move(segment_));
       } else if (c >= kStatusColumn && c < kStatusColumn + 3) {
         out[kCsvColumns[c]] = names_[c - kStatusColumn].array();
+      } else if (c >= kFlagColumn) {
+        out[kCsvColumns[c]] = adopt(std::move(flags_[c - kFlagColumn]));
       } else {
         out[kCsvColumns[c]] = adopt(std::move(numbers_[c]));
       }
@@ -203,6 +215,7 @@ class ColumnObserver : public sim::Observer {
   std::array<std::vector<double>, kCsvColumns.size()> numbers_{};  // by column index (gaps unused)
   std::vector<std::int32_t> segment_;
   std::array<NameColumn, 3> names_{};
+  std::array<std::vector<std::int8_t>, 3> flags_{};  // saturation flags, from kFlagColumn
 };
 
 /// mkdir -p, by Python's os.makedirs (its OSError carries the reason).
@@ -241,6 +254,9 @@ py::dict summaryDict(const sim::Summary& s) {
   d["nav_jumps_accepted"] = s.nav_jumps_accepted;
   d["nav_dead_reckoned_ticks"] = s.nav_dead_reckoned_ticks;
   d["nav_held_ticks"] = s.nav_held_ticks;
+  d["rudder_saturated_s"] = s.rudder_saturated_s;
+  d["stern_plane_saturated_s"] = s.stern_plane_saturated_s;
+  d["propeller_saturated_s"] = s.propeller_saturated_s;
   d["exit_code"] = s.exit_code;
   py::list records;
   for (const sim::WaypointRecord& w : s.waypoints) {
@@ -284,6 +300,9 @@ py::dict campaignSummaryDict(const sim::CampaignSummary& s) {
   d["final_position_error_m"] = statsDict(s.final_position_error_m);
   d["waypoints_passed"] = s.waypoints_passed;
   d["worst_miss_m"] = statsDict(s.worst_miss_m);
+  d["rudder_saturated_s"] = statsDict(s.rudder_saturated_s);
+  d["stern_plane_saturated_s"] = statsDict(s.stern_plane_saturated_s);
+  d["propeller_saturated_s"] = statsDict(s.propeller_saturated_s);
   return d;
 }
 
@@ -297,7 +316,7 @@ py::dict kpiColumns(const std::vector<sim::KpiRow>& rows) {
   std::vector<std::int32_t> waypoints(n);
   std::vector<std::int32_t> passed(n);
   std::vector<double> miss(n);
-  std::array<std::vector<double>, 4> kpi;
+  std::array<std::vector<double>, 7> kpi;
   for (auto& v : draw) {
     v.resize(n);
   }
@@ -326,6 +345,9 @@ py::dict kpiColumns(const std::vector<sim::KpiRow>& rows) {
     kpi[1][i] = r.cross_track_rms_m;
     kpi[2][i] = r.cross_track_max_m;
     kpi[3][i] = r.final_position_error_m;
+    kpi[4][i] = r.rudder_saturated_s;
+    kpi[5][i] = r.stern_plane_saturated_s;
+    kpi[6][i] = r.propeller_saturated_s;
   }
   py::dict d;
   d["run"] = adopt(std::move(run));
@@ -340,7 +362,8 @@ py::dict kpiColumns(const std::vector<sim::KpiRow>& rows) {
   d["waypoints_reached"] = adopt(std::move(waypoints));
   d["waypoints_passed"] = adopt(std::move(passed));
   d["worst_miss_m"] = adopt(std::move(miss));
-  const char* kpi_names[] = {"time_s", "cross_track_rms_m", "cross_track_max_m", "final_position_error_m"};
+  const char* kpi_names[] = {"time_s",           "cross_track_rms_m",       "cross_track_max_m",    "final_position_error_m",
+                             "rudder_saturated_s", "stern_plane_saturated_s", "propeller_saturated_s"};
   for (std::size_t k = 0; k < kpi.size(); ++k) {
     d[kpi_names[k]] = adopt(std::move(kpi[k]));
   }

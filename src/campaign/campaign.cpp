@@ -3,6 +3,7 @@
 #include "auvlos/sim/campaign/campaign.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -96,6 +97,9 @@ KpiRow kpiOf(const RunDraw& draw, const RunResult& r) {
   row.cross_track_rms_m = r.summary.cross_track_rms_m;
   row.cross_track_max_m = r.summary.cross_track_max_m;
   row.final_position_error_m = r.summary.final_position_error_m;
+  row.rudder_saturated_s = r.summary.rudder_saturated_s;
+  row.stern_plane_saturated_s = r.summary.stern_plane_saturated_s;
+  row.propeller_saturated_s = r.summary.propeller_saturated_s;
   return row;
 }
 
@@ -104,7 +108,8 @@ KpiRow kept(KpiRow row) {
   RunDraw& d = row.draw;
   for (double* v : {&d.north_offset_m, &d.east_offset_m, &d.depth_offset_m, &d.heading_offset_rad,
                     &d.current_speed_mps, &d.current_direction_rad, &row.time_s, &row.worst_miss_m, &row.cross_track_rms_m,
-                    &row.cross_track_max_m, &row.final_position_error_m}) {
+                    &row.cross_track_max_m, &row.final_position_error_m, &row.rudder_saturated_s,
+                    &row.stern_plane_saturated_s, &row.propeller_saturated_s}) {
     *v = keep(*v);
   }
   return row;
@@ -323,7 +328,8 @@ const std::string& kpiCsvHeader() {
   static const std::string header =
       "run,seed,north_offset_m,east_offset_m,depth_offset_m,heading_offset_rad,current_speed_mps,"
       "current_direction_rad,reached,status,waypoints_reached,waypoints_passed,worst_miss_m,time_s,"
-      "cross_track_rms_m,cross_track_max_m,final_position_error_m";
+      "cross_track_rms_m,cross_track_max_m,final_position_error_m,rudder_saturated_s,stern_plane_saturated_s,"
+      "propeller_saturated_s";
   return header;
 }
 
@@ -334,7 +340,8 @@ std::string toKpiCsvLine(const KpiRow& r) {
          number(d.current_speed_mps) + "," + number(d.current_direction_rad) + "," + (r.reached ? "1" : "0") + "," +
          r.status + "," + std::to_string(r.waypoints_reached) + "," + std::to_string(r.waypoints_passed) + "," +
          number(r.worst_miss_m) + "," + number(r.time_s) + "," + number(r.cross_track_rms_m) + "," +
-         number(r.cross_track_max_m) + "," + number(r.final_position_error_m) + "\n";
+         number(r.cross_track_max_m) + "," + number(r.final_position_error_m) + "," + number(r.rudder_saturated_s) +
+         "," + number(r.stern_plane_saturated_s) + "," + number(r.propeller_saturated_s) + "\n";
 }
 
 std::string toKpiCsv(const std::vector<KpiRow>& rows) {
@@ -362,8 +369,8 @@ std::vector<KpiRow> parseKpiCsv(const std::string& text, const std::string& orig
     if (rows.size() == kMaxCampaignRuns) {
       throw bad("more than " + std::to_string(kMaxCampaignRuns) + " runs");
     }
-    if (f.size() != 17) {
-      throw bad("expected 17 fields, got " + std::to_string(f.size()));
+    if (f.size() != 20) {
+      throw bad("expected 20 fields, got " + std::to_string(f.size()));
     }
     const auto num = [&](const std::string& s) {
       char* end = nullptr;
@@ -399,6 +406,9 @@ std::vector<KpiRow> parseKpiCsv(const std::string& text, const std::string& orig
     r.cross_track_rms_m = num(f[14]);
     r.cross_track_max_m = num(f[15]);
     r.final_position_error_m = num(f[16]);
+    r.rudder_saturated_s = num(f[17]);
+    r.stern_plane_saturated_s = num(f[18]);
+    r.propeller_saturated_s = num(f[19]);
     rows.push_back(r);
   }
   return rows;
@@ -443,7 +453,11 @@ CampaignSummary summarise(const std::vector<KpiRow>& rows) {
   std::vector<double> max;
   std::vector<double> final_error;
   std::vector<double> miss;
+  std::array<std::vector<double>, 3> saturated;  // rudder, stern plane, propeller [s]
   for (const KpiRow& r : rows) {
+    saturated[0].push_back(r.rudder_saturated_s);
+    saturated[1].push_back(r.stern_plane_saturated_s);
+    saturated[2].push_back(r.propeller_saturated_s);
     s.waypoints_passed += static_cast<std::size_t>(r.waypoints_passed);
     miss.push_back(r.worst_miss_m);
     s.reached += r.reached ? 1 : 0;
@@ -461,6 +475,9 @@ CampaignSummary summarise(const std::vector<KpiRow>& rows) {
   s.cross_track_max_m = metricStats(max);
   s.final_position_error_m = metricStats(final_error);
   s.worst_miss_m = metricStats(miss);
+  s.rudder_saturated_s = metricStats(saturated[0]);
+  s.stern_plane_saturated_s = metricStats(saturated[1]);
+  s.propeller_saturated_s = metricStats(saturated[2]);
   return s;
 }
 
@@ -495,6 +512,9 @@ std::string toJson(const CampaignSummary& s, const std::string& scenario_name, c
   j["final_position_error_m"] = stats(s.final_position_error_m);
   j["waypoints_passed"] = s.waypoints_passed;
   j["worst_miss_m"] = stats(s.worst_miss_m);
+  j["rudder_saturated_s"] = stats(s.rudder_saturated_s);
+  j["stern_plane_saturated_s"] = stats(s.stern_plane_saturated_s);
+  j["propeller_saturated_s"] = stats(s.propeller_saturated_s);
   return jsonText(j);
 }
 

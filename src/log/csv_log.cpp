@@ -73,6 +73,9 @@ void CsvLog::write(const TickSample& s) {
     line_ += ',';
     appendExactNumber(line_, v);
   }
+  for (const bool flag : {s.rudder_saturated, s.stern_plane_saturated, s.propeller_saturated}) {
+    line_ += flag ? ",1" : ",0";
+  }
   line_ += '\n';
   file_.stream() << line_;
 }

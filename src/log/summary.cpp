@@ -64,6 +64,9 @@ std::string toJson(const Summary& s) {
   j["nav_jumps_accepted"] = s.nav_jumps_accepted;
   j["nav_dead_reckoned_ticks"] = s.nav_dead_reckoned_ticks;
   j["nav_held_ticks"] = s.nav_held_ticks;
+  j["rudder_saturated_s"] = jsonNumber(s.rudder_saturated_s);
+  j["stern_plane_saturated_s"] = jsonNumber(s.stern_plane_saturated_s);
+  j["propeller_saturated_s"] = jsonNumber(s.propeller_saturated_s);
   nlohmann::ordered_json records = nlohmann::ordered_json::array();
   for (const WaypointRecord& w : s.waypoints) {
     nlohmann::ordered_json r;
@@ -94,6 +97,9 @@ std::string toText(const Summary& s) {
   out += "vertical-track  rms " + fixed(s.vertical_track_rms_m, 3) + " m, max " +
          fixed(s.vertical_track_max_m, 3) + " m (after capture)\n";
   out += "final error     " + fixed(s.final_position_error_m, 2) + " m\n";
+  out += "saturated       rudder " + fixed(s.rudder_saturated_s, 2) + " s, stern plane " +
+         fixed(s.stern_plane_saturated_s, 2) + " s, propeller (speed loop) " + fixed(s.propeller_saturated_s, 2) +
+         " s\n";
   if (s.nav_fault_ticks + s.nav_non_finite_ticks + s.nav_stale_ticks + s.nav_jump_ticks + s.nav_dead_reckoned_ticks >
       0) {
     out += "navigation      " + std::to_string(s.nav_fault_ticks) + " fault ticks: " +

@@ -126,6 +126,9 @@ TickSample sampleOf(double t_s, const PlantState& x, const NavState<double>& nav
   smp.nav_action = auvlos::toString(o.navigation.action);
   smp.nav_fix_age_s = o.navigation.fix_age_s;
   smp.nav = nav_sample;
+  smp.rudder_saturated = c.rudder_saturated;
+  smp.stern_plane_saturated = c.stern_plane_saturated;
+  smp.propeller_saturated = c.rpm_saturated;
   return smp;
 }
 
@@ -191,6 +194,14 @@ class WaypointLedger {
   bool done_{false};                ///< the last waypoint is recorded
   std::vector<WaypointRecord> records_;
 };
+
+/// Add the control period to the saturation times of the actuators whose command, held over
+/// it, is at its limit.
+void countSaturation(Summary& sum, const auvlos::ActuatorCommand<double>& c, double dt_s) {
+  sum.rudder_saturated_s += c.rudder_saturated ? dt_s : 0.0;
+  sum.stern_plane_saturated_s += c.stern_plane_saturated ? dt_s : 0.0;
+  sum.propeller_saturated_s += c.rpm_saturated ? dt_s : 0.0;
+}
 
 /// The outcome of a plant failure, by its cause.
 MissionStatus plantFailure(PlantStatus p) {
@@ -339,6 +350,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       }
       break;
     }
+    countSaturation(sum, out.command, dt);
     const Current c = current.sample(dt);
     const PlantStatus plant_status = stepPlant(plant, cmd, c, dt);
     const double z_next = plant.state().eta[2];

@@ -20,9 +20,10 @@ def run(three_wp_path):
 def test_columns_are_the_csv_header_in_order(run):
     names = [c[0] for c in auvlos.LOG_COLUMNS]
     assert list(run.log) == names
-    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 41
-    assert names[-10:] == ["nav_x_m", "nav_y_m", "nav_z_m", "nav_phi_rad", "nav_theta_rad", "nav_psi_rad",
-                           "nav_u_mps", "nav_v_mps", "nav_q_radps", "nav_r_radps"]
+    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 44
+    assert names[-13:-3] == ["nav_x_m", "nav_y_m", "nav_z_m", "nav_phi_rad", "nav_theta_rad", "nav_psi_rad",
+                             "nav_u_mps", "nav_v_mps", "nav_q_radps", "nav_r_radps"]
+    assert names[-3:] == ["rudder_saturated", "stern_plane_saturated", "propeller_saturated"]
 
 
 def test_dtypes_are_the_documented_ones(run):
@@ -42,7 +43,7 @@ def test_units_follow_the_name_suffixes():
     for name, dtype, unit, _ in auvlos.LOG_COLUMNS:
         suffix = max((s for s in SUFFIX_UNITS if name.endswith(s)), key=len, default=None)
         if suffix is None:
-            assert unit == "-", name  # segment, status, nav_health, nav_action
+            assert unit == "-", name  # segment, status, nav_health, nav_action, the saturation flags
         else:
             assert unit == SUFFIX_UNITS[suffix], (name, unit)
 
@@ -61,6 +62,12 @@ def test_values_are_in_their_units(run, three_wp_path):
     assert log["status"][-1] == "finished" and set(log["status"][:-1]) == {"ok"}
     assert set(log["nav_health"]) == {"ok"} and set(log["nav_action"]) == {"use"}
     assert np.array_equal(log["nav_x_m"], log["x_m"]) and np.array_equal(log["nav_v_mps"], log["v_mps"])  # no noise
+    # A saturation flag is 1 exactly where the logged command sits at its limit (15 deg rudder,
+    # 1525 rpm propeller: the REMUS 100's, remus100.hpp).
+    for flag, cmd, limit in (("rudder_saturated", "delta_r_cmd_rad", math.radians(15)),
+                             ("propeller_saturated", "n_cmd_rpm", 1525.0)):
+        assert set(np.unique(log[flag])) <= {0, 1}
+        assert np.array_equal(log[flag] == 1, np.abs(log[cmd]) >= limit * (1 - 1e-12)), flag
     end = s.waypoints_ned_m[-1]
     assert math.hypot(log["x_m"][-1] - end[0], log["y_m"][-1] - end[1]) < 1.0
 

@@ -101,6 +101,28 @@ sim: {t_max_s: 900, dt_s: 0.05, log_rate_hz: 1}
   }
 }
 
+TEST_CASE("a speed the propeller cannot reach shows as the speed loop's saturation time", "[run][hostile][saturation]") {
+  // Propeller limited to 800 rpm, where the REMUS 100's steady speed is 1.338 m/s (the
+  // published table of test_plant.cpp), and 2 m/s asked: the feed-forward alone asks
+  // 594.52 x 2 + 5.48 = 1195 rpm, so the speed loop sits at its limit from the first control
+  // period to the last: the propeller's saturation time is the mission time; a straight leg
+  // flown from on it needs no full rudder.
+  Track t;
+  const auto r = fly(R"(vehicle: {rpm_limit: 800}
+initial: {position_ned_m: [0, 0, 10], heading_deg: 0, speed_mps: 1.3}
+waypoints: [[0, 0, 10], [300, 0, 10]]
+speed_mps: 2.0
+sim: {t_max_s: 400, dt_s: 0.05, log_rate_hz: 1}
+)", t);
+  REQUIRE(r.status == MissionStatus::kCompleted);
+  CHECK_THAT(r.summary.propeller_saturated_s, Catch::Matchers::WithinAbs(r.summary.sim_time_s, 1e-6));
+  CHECK(r.summary.rudder_saturated_s == 0.0);
+  CHECK(r.summary.sim_time_s > 300.0 / 1.34 * 0.98);  // flown at the speed 800 rpm gives
+  for (const auto& smp : t.samples) {
+    CHECK(smp.propeller_saturated);
+  }
+}
+
 TEST_CASE("a buoyant vehicle started slow near the surface ends as surfaced, never in the air", "[run][hostile]") {
   // +50 N net buoyancy at 0.3 m/s: the fins make almost no lift (it scales with u^2), so the
   // vehicle rises 1 m within seconds; the run must end as surfaced, with no sample above z = 0.

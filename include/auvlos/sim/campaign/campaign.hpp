@@ -108,6 +108,9 @@ struct KpiRow {
   double cross_track_rms_m{0.0};         ///< RMS of y_e after capture [m] (NaN: never captured)
   double cross_track_max_m{0.0};         ///< max |y_e| after capture [m] (NaN: never captured)
   double final_position_error_m{0.0};    ///< distance from the end point at the end [m]
+  double rudder_saturated_s{0.0};        ///< time the rudder command was at its limit [s]
+  double stern_plane_saturated_s{0.0};   ///< time the stern-plane command was at its limit [s]
+  double propeller_saturated_s{0.0};     ///< time the speed loop's propeller command was at the rpm limit [s]
 };
 
 /// Worker threads when none are asked for: the CPUs of this process's affinity mask (what a
@@ -178,6 +181,9 @@ struct CampaignSummary {
   MetricStats final_position_error_m{};          ///< over all runs [m]
   std::size_t waypoints_passed{0};               ///< waypoints passed outside the acceptance radius, all runs
   MetricStats worst_miss_m{};                    ///< each run's worst miss distance [m]
+  MetricStats rudder_saturated_s{};              ///< each run's rudder saturation time [s]
+  MetricStats stern_plane_saturated_s{};         ///< each run's stern-plane saturation time [s]
+  MetricStats propeller_saturated_s{};           ///< each run's propeller (speed loop) saturation time [s]
 };
 
 CampaignSummary summarise(const std::vector<KpiRow>& rows);

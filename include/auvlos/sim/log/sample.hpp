@@ -25,6 +25,9 @@ struct TickSample {
   const char* nav_action{"use"};                  ///< use, dead_reckon or hold
   double nav_fix_age_s{0.0};                      ///< time since the last accepted position fix [s]
   NavState<double> nav{};                         ///< the navigation sample the tick was given
+  bool rudder_saturated{false};       ///< the heading loop's rudder command is at the rudder limit
+  bool stern_plane_saturated{false};  ///< the pitch loop's stern-plane command is at its limit
+  bool propeller_saturated{false};    ///< the speed loop's propeller command is at the rpm limit
 };
 
 }  // namespace auvlos::sim

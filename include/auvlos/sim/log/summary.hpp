@@ -73,6 +73,9 @@ struct Summary {
   int nav_jumps_accepted{0};            ///< jumped tracks confirmed and taken over
   int nav_dead_reckoned_ticks{0};       ///< ticks flown on a dead-reckoned position
   int nav_held_ticks{0};                ///< ticks whose command was held
+  double rudder_saturated_s{0.0};       ///< time the rudder command was at its limit [s]
+  double stern_plane_saturated_s{0.0};  ///< time the stern-plane command was at its limit [s]
+  double propeller_saturated_s{0.0};    ///< time the speed loop's propeller command was at the rpm limit [s]
   int exit_code{0};                     ///< 0 completed, 1 failed
   std::vector<WaypointRecord> waypoints;  ///< one record per waypoint left behind, in order
 };
