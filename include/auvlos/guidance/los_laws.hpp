@@ -45,11 +45,25 @@ template <class T>
 inline constexpr T kProjectionThickness = T(0.1);
 
 /// Parameters of one axis's law.
+///
+/// Default gains: a critically damped error loop at the default speed U = 1.3 m/s and
+/// look-ahead D = 10 m (LosParams). Linearised about the path (small e, a constant cross flow
+/// v_c), the error dynamics of the laws above [3], [5] are
+///   ILOS: de/dt = -(U/D)(e + kappa e_int) + v_c,  de_int/dt = e / D
+///         -> s^2 + (U/D) s + U kappa / D^2 = 0,  damping zeta = sqrt(U / kappa) / 2,
+///   ALOS: de/dt = -(U/D) e + U (c - c_hat),        dc_hat/dt = gamma e
+///         -> s^2 + (U/D) s + U gamma = 0,          damping zeta = sqrt(U / gamma) / (2 D),
+/// so zeta = 1 gives kappa = U / 4 = 0.325 m/s and gamma = U / (4 D^2) = 3.25e-3 1/(m s);
+/// rounded down to 0.3 and 3e-3 (zeta = 1.04, natural period 2 pi D / sqrt(U kappa) = 110 s).
+/// Both settle on the crab angle and remove the steady error that plain LOS keeps,
+/// D tan(asin(v_c / U)). Fossen & Aguiar's REMUS 100 example (gamma = 1e-3, D = 20 m, design
+/// speed 2 m/s, the MSS toolbox) is the same rule at zeta = 1.1. A longer look-ahead or a
+/// slower leg lowers zeta (less damped, still stable: both loops are stable for any gain > 0).
 template <class T>
 struct LosAxisLaw {
   LosLaw law{LosLaw::kPlain};  ///< which law
-  T integral_gain{T(0)};       ///< kappa of ILOS, >= 0 [m/s]
-  T adaptive_gain{T(0)};       ///< gamma of ALOS, >= 0 [1/(m s)]
+  T integral_gain{T(0.3)};     ///< kappa of ILOS, >= 0 [m/s]; 0 flies as plain LOS
+  T adaptive_gain{T(0.003)};   ///< gamma of ALOS, >= 0 [1/(m s)]; 0 flies as plain LOS
   T crab_bound_rad{T(0.5)};    ///< M, bound of the ALOS estimate, > 0 [rad]
 };
 

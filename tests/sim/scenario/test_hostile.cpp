@@ -83,22 +83,50 @@ sim: {t_max_s: 900, dt_s: 0.05, log_rate_hz: 20}
   checkHonest(r.summary);
 }
 
-TEST_CASE("a 0.5 m/s cross current with each law completes", "[run][hostile]") {
-  // 0.5 m/s < 1.3 m/s: every law can crab against it (sin psi = 0.5 / 1.3, psi = 23 deg), so
-  // each completes; plain LOS settles off the leg by about Delta tan(psi) (under 5 m).
+TEST_CASE("a 0.5 m/s cross current: each law completes, ILOS and ALOS with default gains without the LOS offset",
+          "[run][hostile][current]") {
+  // 0.5 m/s < 1.3 m/s: every law can crab against it, so each completes.
+  // Leg north, 0.5 m/s current east (to starboard). Steady on a line, the hull moves through
+  // the water along its heading (no side force, v_r = 0) at U_r, crabbing by psi into the
+  // current: U_r sin psi = V_c; the speed loop holds the body surge over ground
+  // u = U_r - V_c sin psi = U_r - V_c^2 / U_r = 1.3 m/s, so U_r = (1.3 + sqrt(1.3^2 + 4 x 0.25)) / 2
+  // = 1.470 m/s and psi = asin(0.5 / 1.470) = 19.9 deg. Plain LOS needs atan(y_e / D) = psi:
+  // y_e = D tan(psi) = 10 x 0.362 = 3.62 m to starboard. ILOS and ALOS integrate that error into
+  // kappa e_int = D tan(psi), resp. c_hat = psi, and hold the leg: with the default gains
+  // (critically damped, natural period about 110 s, los_laws.hpp) they have settled within
+  // 400 s of flight; their steady error is under a tenth of LOS's.
+  const double u_r = 0.5 * (1.3 + std::sqrt(1.3 * 1.3 + 4.0 * 0.25));
+  const double los_steady_m = 10.0 * std::tan(std::asin(0.5 / u_r));
+  double steady[3] = {0.0, 0.0, 0.0};
+  int i = 0;
   for (const char* law : {"los", "ilos", "alos"}) {
     Track t;
     const auto r = fly(std::string(R"(initial: {position_ned_m: [0, 0, 10], heading_deg: 0, speed_mps: 1.3}
-waypoints: [[0, 0, 10], [400, 0, 10]]
+waypoints: [[0, 0, 10], [900, 0, 10]]
 guidance: {law: )") + law + R"(}
 current: {speed_mps: 0.5, direction_deg: 90}
-sim: {t_max_s: 900, dt_s: 0.05, log_rate_hz: 1}
+sim: {t_max_s: 1200, dt_s: 0.05, log_rate_hz: 1}
 )", t);
     INFO(law);
-    CHECK(r.status == MissionStatus::kCompleted);
+    REQUIRE(r.status == MissionStatus::kCompleted);
     CHECK(r.summary.final_position_error_m < 5.0);
     checkHonest(r.summary);
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& smp : t.samples) {
+      if (smp.track_error_m[0] > 550.0 && smp.track_error_m[0] < 850.0) {  // after 400 s
+        sum += smp.track_error_m[1];
+        ++n;
+      }
+    }
+    REQUIRE(n > 100);
+    steady[i++] = sum / n;
   }
+  INFO("steady y_e: los " << steady[0] << " m, ilos " << steady[1] << " m, alos " << steady[2] << " m; LOS theory "
+                          << los_steady_m << " m");
+  CHECK_THAT(steady[0], Catch::Matchers::WithinRel(los_steady_m, 0.10));
+  CHECK(std::fabs(steady[1]) < 0.1 * los_steady_m);
+  CHECK(std::fabs(steady[2]) < 0.1 * los_steady_m);
 }
 
 TEST_CASE("a speed the propeller cannot reach shows as the speed loop's saturation time", "[run][hostile][saturation]") {
