@@ -90,7 +90,8 @@ typedef enum auvlos_vertical_mode {
 typedef enum auvlos_switch_rule {
   AUVLOS_SWITCH_ALONG_TRACK_FRACTION = 0,  /**< p* >= 1 (seed) */
   AUVLOS_SWITCH_ALONG_TRACK_DISTANCE = 1,  /**< L_k - x_e <= switch_radius_m */
-  AUVLOS_SWITCH_ACCEPTANCE_SPHERE = 2      /**< |p - w_{k+1}| <= switch_radius_m */
+  AUVLOS_SWITCH_ACCEPTANCE_SPHERE = 2,     /**< |p - w_{k+1}| <= switch_radius_m */
+  AUVLOS_SWITCH_WHEEL_OVER = 3             /**< L_k - x_e <= turn_radius_m tan(turn / 2), at most L_k / 2 */
 } auvlos_switch_rule_t;
 
 /** Heading law. */
@@ -124,6 +125,7 @@ typedef struct auvlos_params {
   auvlos_real_t max_pitch_rad;           /**< |pitch command| limit, in (0, pi/2) [rad] */
   auvlos_switch_rule_t switch_rule;      /**< waypoint switching rule */
   auvlos_real_t switch_radius_m;         /**< R of the radius rules, < every leg [m] */
+  auvlos_real_t turn_radius_m;           /**< turn radius of the wheel-over rule, > 0 [m] */
   auvlos_real_t default_speed_mps;       /**< speed of legs without their own, > 0 [m/s] */
   auvlos_real_t max_track_error_m;       /**< divergence monitor: track error limit, also the capture bound, > 0 [m] */
   auvlos_real_t track_error_time_s;      /**< ... window over which an error above it must decrease, >= 0 [s] */

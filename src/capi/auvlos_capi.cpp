@@ -56,6 +56,7 @@ static_assert(AUVLOS_LOS_ADAPTIVE == static_cast<int>(auvlos::LosLaw::kAdaptive)
 static_assert(AUVLOS_VERTICAL_DECOUPLED == static_cast<int>(auvlos::VerticalMode::kDecoupled), "auvlos");
 static_assert(AUVLOS_SWITCH_ACCEPTANCE_SPHERE == static_cast<int>(auvlos::SwitchRule::kAcceptanceSphere),
               "auvlos: SwitchRule");
+static_assert(AUVLOS_SWITCH_WHEEL_OVER == static_cast<int>(auvlos::SwitchRule::kWheelOver), "auvlos: SwitchRule");
 static_assert(AUVLOS_HEADING_LQR == static_cast<int>(auvlos::HeadingLaw::kLqr), "auvlos: HeadingLaw");
 static_assert(AUVLOS_VERTICAL_CONTROL_DEPTH == static_cast<int>(auvlos::VerticalControl::kDepth),
               "auvlos: VerticalControl");
@@ -90,6 +91,7 @@ void forEachReal(C& c, Params& p, F&& f) noexcept {
   f(c.crab_bound_v_rad, g.vertical.crab_bound_rad);
   f(c.max_pitch_rad, g.max_pitch_rad);
   f(c.switch_radius_m, g.switch_radius_m);
+  f(c.turn_radius_m, g.turn_radius_m);
   f(c.default_speed_mps, g.default_speed_mps);
   f(c.max_track_error_m, g.divergence.max_track_error_m);
   f(c.track_error_time_s, g.divergence.track_error_time_s);

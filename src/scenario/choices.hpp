@@ -31,7 +31,8 @@ template <>
 inline const Choices<SwitchRule>& choices<SwitchRule>() {
   static const Choices<SwitchRule> c{{"along_track", SwitchRule::kAlongTrackFraction},
                                      {"radius", SwitchRule::kAlongTrackDistance},
-                                     {"sphere", SwitchRule::kAcceptanceSphere}};
+                                     {"sphere", SwitchRule::kAcceptanceSphere},
+                                     {"wheel_over", SwitchRule::kWheelOver}};
   return c;
 }
 template <>

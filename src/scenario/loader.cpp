@@ -706,10 +706,14 @@ const std::vector<Entry>& schema() {
                         "limit of the pitch command |theta_d| (also of path_field depth keeping)"));
     t.push_back(choice<SwitchRule>("guidance.switching", AUVLOS_REF(mission.guidance.switch_rule),
                                    "waypoint switching: along-track fraction p* >= 1, remaining along-track "
-                                   "distance <= R, or sphere of radius R"));
+                                   "distance <= R, sphere of radius R, or turn anticipation at the wheel-over "
+                                   "point turn_radius_m x tan(turn / 2) before the waypoint (at most half the leg)"));
     t.push_back(number("guidance.acceptance_radius_m", "m", positive(), AUVLOS_REF(mission.guidance.switch_radius_m),
                        "acceptance radius R: a waypoint is reached when the vehicle comes within R of it (3-D), "
                        "else passed; the radius/sphere rules switch at R (then shorter than every segment)"));
+    t.push_back(number("guidance.turn_radius_m", "m", positive(), AUVLOS_REF(mission.guidance.turn_radius_m),
+                       "radius of the turn the wheel_over rule anticipates (REMUS 100: 21 m at full rudder, "
+                       "24.8 m at 1.3 m/s and the 3 deg/s heading rate limit)"));
     t.push_back(number("guidance.integral_gain_mps", "m/s", nonNegative(),
                        {AUVLOS_REF(mission.guidance.horizontal.integral_gain), AUVLOS_REF(mission.guidance.vertical.integral_gain)},
                        "ILOS integral gain kappa (both axes)"));
@@ -1005,7 +1009,9 @@ void checkWaypoints(const Scenario& s, const Context& ctx) {
     }
   }
   const auto& g = s.mission.guidance;
-  if (g.switch_rule != SwitchRule::kAlongTrackFraction && !(g.switch_radius_m < shortest)) {
+  const bool radius_rule =
+      g.switch_rule == SwitchRule::kAlongTrackDistance || g.switch_rule == SwitchRule::kAcceptanceSphere;
+  if (radius_rule && !(g.switch_radius_m < shortest)) {
     const std::string key = "guidance.acceptance_radius_m";
     const std::string what = "must be shorter than every segment (got " + formatNumber(g.switch_radius_m) +
                              ", segment to waypoints[" + std::to_string(shortest_at) + "] is " +

@@ -42,6 +42,11 @@ struct LosParams {
   T max_pitch_rad{degToRad(T(30))};                    ///< |theta_d| limit, in (0, pi/2) [rad]
   SwitchRule switch_rule{SwitchRule::kAlongTrackFraction};  ///< when a leg ends
   T switch_radius_m{T(5)};  ///< R of the radius rules, > 0 and < every segment; else >= 0 [m]
+  /// Radius of the turn the wheel-over rule anticipates, > 0 [m]. Default: the radius the
+  /// vehicle turns on at the default speed, the wider of its full-rudder circle (REMUS 100:
+  /// 21 m, docs/simulator.md, `auvsim --performance`) and the heading reference model's
+  /// rate-limited turn, 1.3 m/s / 3 deg/s = 24.8 m.
+  T turn_radius_m{T(25)};
   T default_speed_mps{T(1.3)};      ///< speed of legs whose end waypoint has none, > 0 [m/s]
   DivergenceLimits<T> divergence{};  ///< divergence monitor limits
 };
@@ -95,6 +100,9 @@ class LosGuidance {
       return s;
     }
     params_ = params;
+    if (has_path_) {
+      leg_ = legOf(segment_);  // its wheel-over distance follows the switching parameters
+    }
     horizontal_.crab_rad = saturate(horizontal_.crab_rad, params_.horizontal.crab_bound_rad);
     vertical_.crab_rad = saturate(vertical_.crab_rad, params_.vertical.crab_bound_rad);
     if (!has_previous_) {
@@ -159,8 +167,10 @@ class LosGuidance {
     PathErrors<T> err = pathErrors(pos_ned, leg->start_ned, leg->ned_R_path);
     T fraction = alongTrackFraction(pos_ned, leg->start_ned, leg->delta_ned, leg->squared_length_m2);
     bool switched = false;
+    const T switch_distance_m =
+        params_.switch_rule == SwitchRule::kWheelOver ? leg->wheel_over_m : params_.switch_radius_m;
     if (!finished && shouldSwitch(params_.switch_rule, fraction, err.along_track_m, leg->length_m,
-                                  pos_ned, leg->end_ned, params_.switch_radius_m)) {
+                                  pos_ned, leg->end_ned, switch_distance_m)) {
       switched = true;
       if (segment + 2 < path_.size()) {
         ++segment;
@@ -254,7 +264,7 @@ class LosGuidance {
   [[nodiscard]] static Status validate(const LosParams<T>& p, T shortest_segment_m) noexcept {
     const DivergenceLimits<T>& d = p.divergence;
     if (!allFinite(p.lookahead_h_m, p.lookahead_v_m, p.max_pitch_rad, p.switch_radius_m,
-                   p.default_speed_mps, d.max_track_error_m, d.track_error_time_s,
+                   p.turn_radius_m, p.default_speed_mps, d.max_track_error_m, d.track_error_time_s,
                    d.min_progress_mps, d.progress_time_s, d.approach_time_s, d.transient_time_s) ||
         !axisFinite(p.horizontal) || !axisFinite(p.vertical)) {
       return Status::kNonFiniteInput;
@@ -263,7 +273,7 @@ class LosGuidance {
                     p.max_pitch_rad < kPi<T> / T(2) && p.default_speed_mps > T(0) &&
                     validAxis(p.horizontal) && validAxis(p.vertical) &&
                     validMode(p.vertical_mode) && validRule(p.switch_rule) &&
-                    p.switch_radius_m >= T(0) &&
+                    p.switch_radius_m >= T(0) && p.turn_radius_m > T(0) &&
                     (!usesRadius(p.switch_rule) ||
                      (p.switch_radius_m > T(0) &&
                       (shortest_segment_m <= T(0) || p.switch_radius_m < shortest_segment_m))) &&
@@ -284,6 +294,7 @@ class LosGuidance {
     Mat3<T> ned_R_path{Mat3<T>::Identity()};  ///< Rz(pi_h) Ry(pi_v) [1]
     T length_m{T(0)};                    ///< L_k [m]
     T squared_length_m2{T(0)};           ///< L_k^2 [m^2]
+    T wheel_over_m{T(0)};                ///< wheel-over distance before w_{k+1} (kWheelOver) [m]
   };
 
   Leg legOf(std::size_t k) const noexcept {
@@ -295,6 +306,12 @@ class LosGuidance {
     leg.ned_R_path = nedRotationPath(leg.delta_ned);  // from the direction: no sin/cos
     leg.length_m = leg.delta_ned.norm();
     leg.squared_length_m2 = leg.delta_ned.squaredNorm();
+    if (params_.switch_rule == SwitchRule::kWheelOver && k + 2 < path_.size()) {
+      const T next_azimuth = pathAngles(Vec3<T>(path_.position(k + 2) - leg.end_ned)).azimuth_rad;
+      using std::fabs;
+      const T turn = fabs(ssa(next_azimuth - leg.angles.azimuth_rad));
+      leg.wheel_over_m = wheelOverDistance(turn, params_.turn_radius_m, leg.length_m);
+    }
     return leg;
   }
 
@@ -335,9 +352,12 @@ class LosGuidance {
   }
   static bool validRule(SwitchRule r) noexcept {
     return r == SwitchRule::kAlongTrackFraction || r == SwitchRule::kAlongTrackDistance ||
-           r == SwitchRule::kAcceptanceSphere;
+           r == SwitchRule::kAcceptanceSphere || r == SwitchRule::kWheelOver;
   }
-  static bool usesRadius(SwitchRule r) noexcept { return r != SwitchRule::kAlongTrackFraction; }
+  /// The rules that switch on switch_radius_m (which must then be shorter than every leg).
+  static bool usesRadius(SwitchRule r) noexcept {
+    return r == SwitchRule::kAlongTrackDistance || r == SwitchRule::kAcceptanceSphere;
+  }
 
   LosParams<T> params_{};                ///< validated parameters
   WaypointPath<T, N> path_{};            ///< copied path

@@ -1,6 +1,7 @@
 // Per-waypoint records: "reached" only within the acceptance radius (3-D), otherwise "passed",
 // each with its closest approach, checked against the closest approach measured here from the
-// logged track (every tick logged).
+// logged track (every tick logged); and turn anticipation (guidance.switching: wheel_over) on
+// the seed's mission, scenarios/three_wp, with the corner overshoot measured from the track.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -10,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "auvlos/math/angles.hpp"
+#include "auvlos/types.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"
 
@@ -62,6 +65,31 @@ void checkHonest(const auvlos::sim::Scenario& s, const auvlos::sim::RunResult& r
   CHECK(r.summary.waypoints_passed == passed);
 }
 
+double azimuth(const auvlos::Vec3<double>& a, const auvlos::Vec3<double>& b) {
+  return std::atan2(b.y() - a.y(), b.x() - a.x());
+}
+
+/// Largest overshoot of a corner: on each leg after the first, the cross-track error to the
+/// outside of the turn (to port after a starboard turn), within its first 150 m.
+double worstOvershoot(const Track& t) {
+  double worst = 0.0;
+  for (const auto& s : t.samples) {
+    const auto k = static_cast<std::size_t>(s.segment);
+    if (k == 0 || k + 1 >= t.path.size() || s.track_error_m[0] > 150.0) {
+      continue;
+    }
+    const double turn = auvlos::ssa(azimuth(t.path[k], t.path[k + 1]) - azimuth(t.path[k - 1], t.path[k]));
+    worst = std::max(worst, -std::copysign(1.0, turn) * s.track_error_m[1]);
+  }
+  return worst;
+}
+
+auvlos::sim::RunResult flyThreeWp(const std::string& switching, Track& t) {
+  const auto s = auvlos::sim::loadScenario(std::string(std::getenv("AUVLOS_SOURCE_DIR")) + "/scenarios/three_wp.yaml",
+                                           {"sim.dt_s=0.05", "sim.log_rate_hz=20", "guidance.switching=" + switching});
+  return auvlos::sim::runScenario(s, t);
+}
+
 }  // namespace
 
 TEST_CASE("radius switching on short zig-zag legs reports the waypoints it passed", "[run][waypoints]") {
@@ -93,4 +121,41 @@ TEST_CASE("along-track switching on the seed's mission reaches every waypoint", 
   checkHonest(s, r, t);
   CHECK(r.summary.waypoints_reached == 3);
   CHECK(r.summary.worst_miss_m < 1.0);
+}
+
+TEST_CASE("turn anticipation cuts the corner overshoot of the seed's mission", "[run][waypoints][wheel_over]") {
+  // Switched at the corner, the vehicle starts its 45 deg turn there and can turn no tighter
+  // than its full-rudder circle (R = 21 m, docs/simulator.md): it ends the turn at least
+  // R (1 - cos 45 deg) = 6.2 m outside the new leg. The wheel-over rule starts the turn
+  // R_turn tan(22.5 deg) = 25 x 0.414 = 10.4 m before the corner, on the circle tangent to both
+  // legs: ideally no overshoot; the heading loop's lag leaves some, under half the other's.
+  Track along;
+  const auto a = flyThreeWp("along_track", along);
+  REQUIRE(a.status == auvlos::sim::MissionStatus::kCompleted);
+  Track wheel;
+  const auto w = flyThreeWp("wheel_over", wheel);
+  REQUIRE(w.status == auvlos::sim::MissionStatus::kCompleted);
+  const double along_m = worstOvershoot(along);
+  const double wheel_m = worstOvershoot(wheel);
+  INFO("corner overshoot: along_track " << along_m << " m, wheel_over " << wheel_m << " m");
+  CHECK(along_m > 21.0 * (1.0 - std::cos(auvlos::degToRad(45.0))));
+  CHECK(wheel_m < 0.5 * along_m);
+}
+
+TEST_CASE("a waypoint switched at its wheel-over point is passed, with its closest approach", "[run][waypoints][wheel_over]") {
+  // The switch comes 10.4 m before each 45 deg corner (above): while it was the target the
+  // vehicle came no closer than that, more than the 5 m acceptance radius, so the two corners
+  // are passed, not reached; the last waypoint has no turn after it (end-plane switch): reached.
+  Track t;
+  const auto r = flyThreeWp("wheel_over", t);
+  REQUIRE(r.status == auvlos::sim::MissionStatus::kCompleted);
+  REQUIRE(r.summary.waypoints.size() == 3);
+  const double wheel_over_m = 25.0 * std::tan(auvlos::degToRad(22.5));
+  for (int i = 0; i < 2; ++i) {
+    CHECK_FALSE(r.summary.waypoints[static_cast<std::size_t>(i)].reached);
+    CHECK(r.summary.waypoints[static_cast<std::size_t>(i)].closest_m > 0.8 * wheel_over_m);
+  }
+  CHECK(r.summary.waypoints[2].reached);
+  CHECK(r.summary.waypoints_passed == 2);
+  CHECK(r.summary.waypoints_reached == 1);
 }
