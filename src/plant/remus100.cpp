@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../detail/checks.hpp"
+#include "auvlos/sim/plant/free_surface.hpp"
 
 #include <Eigen/LU>
 
@@ -303,12 +304,14 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
     crossflow_n -= strip_coeff * x_i * u_cf;
   }
 
-  // Eq. 9: restoring forces.
+  // Eq. 9: restoring forces, buoyancy scaled by the hull's submerged share at the free surface
+  // (free_surface.hpp; 1 when submerged), the tail at depth z - x_fin sin(theta).
   const RollPitchTrig trig = rollPitchTrig(phi, theta);
-  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n, p.cg_body_m, p.cb_body_m, trig);
+  const SurfaceImmersion wet = surfaceImmersion(eta(2), eta(2) - model.fin_position_x_m * trig.st, 0.5 * p.diameter_m);
+  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n * wet.hull, p.cg_body_m, p.cb_body_m, trig);
 
-  // Eq. 10: fin forces.
-  const double fin_area = 2.0 * p.fin_area_m2;
+  // Eq. 10: fin forces (of the fins' submerged share).
+  const double fin_area = 2.0 * p.fin_area_m2 * wet.tail;
   const double q_h = 0.5 * p.density_kgpm3 * (u_r * u_r + v_r * v_r) * fin_area;
   const double q_v = 0.5 * p.density_kgpm3 * (u_r * u_r + w_r * w_r) * fin_area;
   const double x_rudder = -q_h * p.rudder_lift_slope * delta_r * delta_r;
@@ -318,6 +321,8 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
 
   // Eq. 11, 7, 8: generalised forces.
   Vec6<double> tau;
+  thrust_n *= wet.tail;  // the propeller's submerged share
+  torque_nm *= wet.tail;
   tau << (1.0 - p.thrust_deduction) * thrust_n + x_rudder + x_stern + (-ca * drag_n + sa * lift_n),
       y_rudder + crossflow_y, z_stern + (-sa * drag_n - ca * lift_n), kPropellerTorqueScale * torque_nm,
       -model.fin_position_x_m * z_stern, model.fin_position_x_m * y_rudder + crossflow_n;

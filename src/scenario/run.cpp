@@ -284,6 +284,8 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   const bool waypoint_run = s.path_source != PathSource::kPathField;
   int last_segment = 0;
   bool leg_captured = false;
+  const double hull_radius_m = 0.5 * s.vehicle.params.diameter_m;
+  double surface_s = 0.0;  // time the hull has broken the surface, up to now [s]
   long k = 0;
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -355,12 +357,13 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     const PlantStatus plant_status = stepPlant(plant, cmd, c, dt);
     const double z_next = plant.state().eta[2];
     const double seabed = s.environment.seabed_depth_m;
-    const bool surfaced = plant_status == PlantStatus::kOk && z_next < 0.0;
+    surface_s = z_next < hull_radius_m ? surface_s + dt : 0.0;
+    const bool surfaced = plant_status == PlantStatus::kOk && surface_s >= kSurfacedTime_s - 1e-9;
     const bool grounded = plant_status == PlantStatus::kOk && seabed > 0.0 && z_next >= seabed;
     if (plant_status != PlantStatus::kOk || surfaced || grounded) {
-      // The plant has no free surface or seabed: a run ends where the hull's centre would leave
-      // the water (the fins and the propeller then lose their effect, buoyancy is lost) or
-      // touch the bottom; these are the mission's outcomes, reported at that tick.
+      // The plant models the free surface (buoyancy, fins and propeller lose their effect out of
+      // the water) but no seabed: a run ends when the hull has stayed at the surface, or
+      // touches the bottom; these are the mission's outcomes, reported at that tick.
       status = plant_status != PlantStatus::kOk ? plantFailure(plant_status)
                : surfaced                        ? MissionStatus::kSurfaced
                                                  : MissionStatus::kGrounded;

@@ -153,7 +153,10 @@ sim: {t_max_s: 400, dt_s: 0.05, log_rate_hz: 1}
 
 TEST_CASE("a buoyant vehicle started slow near the surface ends as surfaced, never in the air", "[run][hostile]") {
   // +50 N net buoyancy at 0.3 m/s: the fins make almost no lift (it scales with u^2), so the
-  // vehicle rises 1 m within seconds; the run must end as surfaced, with no sample above z = 0.
+  // vehicle rises 1 m within seconds and breaks the surface. There its buoyancy falls with the
+  // submerged share of the hull (free_surface.hpp): it can never leave the water entirely
+  // (every sample deeper than -r, r = 0.095 m the hull's radius) and floats with its top out;
+  // after 10 s at the surface (kSurfacedTime_s) the run ends as surfaced.
   Track t;
   const auto r = fly(R"(vehicle: {net_buoyancy_n: 50}
 initial: {position_ned_m: [0, 0, 1], heading_deg: 0, speed_mps: 0.3}
@@ -162,9 +165,15 @@ sim: {t_max_s: 400, dt_s: 0.05, log_rate_hz: 20}
 )", t);
   CHECK(r.status == MissionStatus::kSurfaced);
   CHECK(r.summary.waypoints_reached == 0);
+  double first_at_surface_s = -1.0;
   for (const auto& s : t.samples) {
-    CHECK(s.eta[2] >= 0.0);
+    CHECK(s.eta[2] > -0.095);
+    if (first_at_surface_s < 0.0 && s.eta[2] < 0.095) {
+      first_at_surface_s = s.t_s;
+    }
   }
+  REQUIRE(first_at_surface_s >= 0.0);
+  CHECK(r.summary.sim_time_s >= first_at_surface_s + auvlos::sim::kSurfacedTime_s - 0.06);
 }
 
 TEST_CASE("a vehicle diving 20 deg nose down 0.5 m above the seabed ends as grounded", "[run][hostile]") {

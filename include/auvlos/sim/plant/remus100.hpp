@@ -125,6 +125,8 @@ PlantState fromVector(const PlantVector& x) noexcept;
 /// first-order actuator lags. Actuator states are clipped to their limits before they make
 /// forces, and the lag rates use the clipped states; commands are clipped too (beyond the
 /// reference model, which assumes saturated commands), so a state never winds up past a limit.
+/// At the free surface z = 0 buoyancy, fin forces and thrust scale with the submerged shares
+/// of the hull and of its tail (free_surface.hpp); exactly 1 one hull radius below it.
 /// Precondition: |θ| < 90° (T(Θ) is singular there; the Plant stops before).
 /// No allocation; the output is non-finite only when the input is.
 PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,

@@ -28,6 +28,13 @@ namespace auvlos::sim {
 /// yaw mode (T_yaw = 1 s, remus100.md).
 inline constexpr double kMaxPlantStep_s = 0.05;
 
+/// How long the hull may break the surface (its centre less than a hull radius deep) before
+/// the run ends as surfaced [s]. The plant models the surface (free_surface.hpp): a hull
+/// rising into it loses buoyancy and the effect of its fins and propeller, so a vehicle that
+/// broaches in a climb and dives back within seconds (a pitch and depth response, the pitch
+/// loop settles in about 5 s) flies on; one that stays there has lost its depth.
+inline constexpr double kSurfacedTime_s = 10.0;
+
 /// How a run ended.
 enum class MissionStatus : std::uint8_t {
   kCompleted,         ///< last waypoint reached / path length flown
@@ -38,7 +45,7 @@ enum class MissionStatus : std::uint8_t {
   kPlantSingularity,  ///< the plant refused a step: pitch reached its singular limit (Euler angles)
   kPlantNonFinite,    ///< the plant refused a step: its state would have become non-finite
   kPlantIntegrator,   ///< the plant refused a step: the adaptive integrator gave up (step underflow)
-  kSurfaced,          ///< the hull's centre reached the free surface z = 0 (out of the water)
+  kSurfaced,          ///< the hull broke the surface z = 0 for kSurfacedTime_s (at the surface)
   kGrounded,          ///< the vehicle reached the seabed (environment.seabed_depth_m)
   kInterrupted,       ///< stopped from outside (RunOptions::stop)
 };
