@@ -10,7 +10,8 @@
 # line and orbit vector fields. Measured then (M4 / M7): .text 30336 / 32448 B, tick mean
 # 2351 / 2660 and worst 2784 / 3265 instructions, painted stack 728 / 1120 B. The phased
 # divergence monitor then took M7's largest frame (Mission::setParams) to 1904 B and its
-# painted stack to 1192 B.
+# painted stack to 1192 B. Turn anticipation (a wheel-over distance per leg, the turn radius
+# in the guidance parameters) took the painted stacks to 808 B (M4) and 1320 B (M7).
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_core_text_bytes 33400)
@@ -18,7 +19,7 @@ set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 80)
 set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1130)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 800)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 890)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_max 3060)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2590)
 
@@ -28,6 +29,6 @@ set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2100)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1310)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1450)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3600)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2930)
