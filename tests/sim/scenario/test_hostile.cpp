@@ -176,6 +176,25 @@ sim: {t_max_s: 400, dt_s: 0.05, log_rate_hz: 20}
   CHECK(r.summary.sim_time_s >= first_at_surface_s + auvlos::sim::kSurfacedTime_s - 0.06);
 }
 
+TEST_CASE("a neutrally buoyant vehicle started half out of the water dives and completes", "[run][hostile]") {
+  // Centre 0.03 m deep, hull radius 0.095 m: about 60 % of the hull is under water, so its
+  // buoyancy is 0.6 W and the net weight 0.4 W = 120 N pulls it under within a second or two,
+  // the pitch loop noses it down towards the 5 m legs: it leaves the surface long before
+  // kSurfacedTime_s (10 s) and flies the mission; no sample is ever fully out of the water.
+  Track t;
+  const auto r = fly(R"(initial: {position_ned_m: [0, 0, 0.03], heading_deg: 0, speed_mps: 1.3}
+waypoints: [[0, 0, 5], [200, 0, 5]]
+sim: {t_max_s: 400, dt_s: 0.05, log_rate_hz: 20}
+)", t);
+  CHECK(r.status == MissionStatus::kCompleted);
+  double last_at_surface_s = 0.0;
+  for (const auto& s : t.samples) {
+    CHECK(s.eta[2] > -0.095);
+    last_at_surface_s = s.eta[2] < 0.095 ? s.t_s : last_at_surface_s;
+  }
+  CHECK(last_at_surface_s < auvlos::sim::kSurfacedTime_s);
+}
+
 TEST_CASE("a vehicle diving 20 deg nose down 0.5 m above the seabed ends as grounded", "[run][hostile]") {
   // 1.3 m/s at 20 deg sinks 0.44 m/s: the bottom is about 1 s away, less than the pitch loop
   // needs to level; the run ends as grounded.
