@@ -14,6 +14,7 @@
 #include <Eigen/LU>
 
 #include "auvlos/sim/plant/remus100.hpp"
+#include "reference_rows.hpp"
 
 namespace {
 
@@ -29,50 +30,9 @@ using Catch::Matchers::WithinRel;
 
 constexpr double kDegToRad = 3.141592653589793 / 180.0;
 
-// One row of the reference sample, by column name.
-using Row = std::map<std::string, double>;
+using auvlos::sim::test::Row;
 
-std::vector<Row> readSample() {
-  const char* root = std::getenv("AUVLOS_SOURCE_DIR");
-  REQUIRE(root != nullptr);
-  const std::string path = std::string(root) + "/tests/sim/plant/data/remus100-dynamics-sample.csv";
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::string line;
-  const auto next_line = [&in, &line]() {
-    if (!std::getline(in, line)) {
-      return false;
-    }
-    if (!line.empty() && line.back() == '\r') {
-      line.pop_back();  // tolerate CRLF line ends
-    }
-    return true;
-  };
-  REQUIRE(next_line());
-  std::vector<std::string> names;
-  {
-    std::stringstream header(line);
-    std::string name;
-    while (std::getline(header, name, ',')) {
-      names.push_back(name);
-    }
-  }
-  std::vector<Row> rows;
-  while (next_line()) {
-    if (line.empty()) {
-      continue;
-    }
-    std::stringstream cells(line);
-    std::string cell;
-    Row row;
-    for (const std::string& name : names) {
-      REQUIRE(std::getline(cells, cell, ','));
-      row[name] = std::stod(cell);
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
+std::vector<Row> readSample() { return auvlos::sim::test::readReferenceRows("remus100-dynamics-sample.csv"); }
 
 PlantState stateOf(const Row& row) {
   PlantState s;

@@ -1,6 +1,7 @@
 /// @file
-/// The REMUS 100 plant stepper: Boost.Odeint `runge_kutta4` at a fixed step (commands and
-/// current held over the step), or adaptive `runge_kutta_dopri5` for accuracy checks.
+/// The plant stepper, generic over its vehicle model: Boost.Odeint `runge_kutta4` at a fixed
+/// step (commands and current held over the step), or adaptive `runge_kutta_dopri5` for
+/// accuracy checks. `Plant` is the REMUS 100's; torpedo.hpp has `TorpedoPlant`.
 /// A step that would leave a non-finite state or reach the Euler-angle singularity is
 /// refused with a status and the plant keeps its previous valid state.
 ///
@@ -8,6 +9,7 @@
 /// in C++", AIP Conf. Proc. 1389 (2011); model references in remus100.hpp.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "auvlos/sim/plant/current.hpp"
@@ -54,32 +56,66 @@ struct IntegratorOptions {
   double rel_tolerance{1e-10};          ///< dopri5 relative error tolerance [-], > 0
 };
 
-/// Stepper around stateDerivative(). Allocation-free after construction.
+/// A vehicle model for BasicPlant (a traits type). It names
+///  - `Model`: the precomputed constants; `State`: η, ν and the actuator states (members
+///    `eta` and `nu`); `Command`: the actuator commands; `Vector`: a fixed-size Eigen
+///    column vector with η in 0..5, ν in 6..11 and the actuator states after them;
+///  - `static Vector toVector(const State&)`, `static State fromVector(const Vector&)`;
+///  - `static State derivative(const Model&, const State&, const Command&, const Current&)`
+///    (noexcept, allocation-free: the state derivative in the State layout);
+///  - `static bool finite(const Command&)`.
+/// The actuator description and the control allocation a run needs are in vehicle.hpp.
+struct Remus100Vehicle {
+  using Model = Remus100Model;
+  using State = PlantState;
+  using Command = ActuatorCommand;
+  using Vector = PlantVector;
+  static Vector toVector(const State& s) noexcept { return sim::toVector(s); }
+  static State fromVector(const Vector& x) noexcept { return sim::fromVector(x); }
+  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur) noexcept {
+    return stateDerivative(m, s, c, cur);
+  }
+  static bool finite(const Command& c) noexcept {
+    return std::isfinite(c.rudder_rad) && std::isfinite(c.stern_plane_rad) && std::isfinite(c.rpm);
+  }
+};
+
+/// Stepper around a vehicle's derivative. Allocation-free after construction.
 /// Invariant: state() is finite and |θ| < kPitchSingularLimitRad.
-class Plant {
+/// Defined in src/plant/basic_plant.ipp and instantiated once per vehicle (next to its model).
+template <class Vehicle>
+class BasicPlant {
  public:
+  using VehicleType = Vehicle;
+  using Model = typename Vehicle::Model;
+  using State = typename Vehicle::State;
+  using Command = typename Vehicle::Command;
+
   /// @throws std::invalid_argument when the tolerances are not finite and positive.
-  explicit Plant(const Remus100Model& model, const IntegratorOptions& options = IntegratorOptions{});
+  explicit BasicPlant(const Model& model, const IntegratorOptions& options = IntegratorOptions{});
 
   /// Replace the state (time is kept). Refused (state unchanged) with kNonFiniteInput for a
   /// non-finite state and kPitchSingular for |θ| >= kPitchSingularLimitRad.
-  [[nodiscard]] PlantStatus setState(const PlantState& state) noexcept;
+  [[nodiscard]] PlantStatus setState(const State& state) noexcept;
 
   /// Advance by dt_s [s] (> 0) with the command and current held over the step.
   /// On anything but kOk, state() and time_s() are unchanged.
-  [[nodiscard]] PlantStatus step(const ActuatorCommand& command, const Current& current,
-                                 double dt_s) noexcept;
+  [[nodiscard]] PlantStatus step(const Command& command, const Current& current, double dt_s) noexcept;
 
-  [[nodiscard]] const PlantState& state() const noexcept { return state_; }
+  [[nodiscard]] const State& state() const noexcept { return state_; }
   [[nodiscard]] double time_s() const noexcept { return time_s_; }  ///< simulated time [s]
-  [[nodiscard]] const Remus100Model& model() const noexcept { return model_; }
+  [[nodiscard]] const Model& model() const noexcept { return model_; }
   [[nodiscard]] const IntegratorOptions& options() const noexcept { return options_; }
 
  private:
-  Remus100Model model_{};       // precomputed vehicle model
-  IntegratorOptions options_{}; // integrator choice and tolerances
-  PlantState state_{};          // last valid state
-  double time_s_{0.0};          // simulated time [s]
+  Model model_{};                // precomputed vehicle model
+  IntegratorOptions options_{};  // integrator choice and tolerances
+  State state_{};                // last valid state
+  double time_s_{0.0};           // simulated time [s]
 };
+
+/// The REMUS 100 plant.
+using Plant = BasicPlant<Remus100Vehicle>;
+extern template class BasicPlant<Remus100Vehicle>;
 
 }  // namespace auvlos::sim
