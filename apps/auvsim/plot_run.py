@@ -44,6 +44,8 @@ REQUIRED_COLUMNS = (
     "t_s", "x_m", "y_m", "z_m", "theta_rad", "psi_rad", "u_mps", "delta_r_rad", "delta_s_rad", "n_rpm",
     "delta_r_cmd_rad", "delta_s_cmd_rad", "n_cmd_rpm", "psi_d_rad", "theta_d_rad", "u_d_mps", "segment",
     "y_e_m", "z_e_m", "V_e_m2")
+# Each tail fin's state and command (logs before the per-fin columns lack them).
+FIN_COLUMNS = tuple(f"delta_{k}_rad" for k in range(1, 5)) + tuple(f"delta_{k}_cmd_rad" for k in range(1, 5))
 DEFAULT_RUDDER_LIMIT_DEG = 15.0  # REMUS 100 model default (vehicle.rudder_limit_deg)
 DEFAULT_STERN_LIMIT_DEG = 15.0   # REMUS 100 model default (vehicle.stern_plane_limit_deg)
 DEFAULT_RPM_LIMIT = 1525.0       # REMUS 100 model default (vehicle.rpm_limit)
@@ -97,7 +99,8 @@ def read_log(path):
             missing = [c for c in REQUIRED_COLUMNS if c not in header]
             if missing:
                 raise InputError(f"{path}: not an auvsim log, missing column(s) {', '.join(missing)}")
-            idx = [header.index(c) for c in REQUIRED_COLUMNS]
+            columns = REQUIRED_COLUMNS + tuple(c for c in FIN_COLUMNS if all(f in header for f in FIN_COLUMNS))
+            idx = [header.index(c) for c in columns]
             rows = []
             for row in reader:
                 if not row:
@@ -115,7 +118,7 @@ def read_log(path):
     if len(rows) < 2:
         raise InputError(f"{path}: needs at least two data rows, has {len(rows)}")
     data = np.array(rows)
-    log = {c: data[:, k] for k, c in enumerate(REQUIRED_COLUMNS)}
+    log = {c: data[:, k] for k, c in enumerate(columns)}
     if not np.all(np.diff(log["t_s"]) > 0):
         raise InputError(f"{path}: t_s is not increasing")
     log["segment"] = log["segment"].astype(int)
@@ -212,6 +215,8 @@ def read_scenario(path):
             "length_m": number(field, "length_m", 400.0, path, "path_field"),
             "depth_m": number(field, "depth_m", 0.0, path, "path_field")}
     vehicle = section(tree, "vehicle", path)
+    sc["model"] = str(vehicle.get("model", "remus100"))
+    sc["tail_roll_deg"] = number(section(vehicle, "torpedo", path), "tail_roll_deg", 0.0, path, "vehicle.torpedo")
     sc["rudder_limit_deg"] = number(vehicle, "rudder_limit_deg", DEFAULT_RUDDER_LIMIT_DEG, path, "vehicle")
     sc["stern_limit_deg"] = number(vehicle, "stern_plane_limit_deg", DEFAULT_STERN_LIMIT_DEG, path, "vehicle")
     sc["rpm_limit"] = number(vehicle, "rpm_limit", DEFAULT_RPM_LIMIT, path, "vehicle")
@@ -456,31 +461,49 @@ def fig_attitude(log, summary, switches, out_dir):
     return save(fig, out_dir, "attitude.png")
 
 
+def actuator_rows(log, sc):
+    """The vehicle's actuators: (state, command, label, limit, unit, symmetric limit) per panel.
+    The torpedo's four fins (vehicle.model: torpedo; fins 1 and 2 have the rudder limit, 3 and 4
+    the stern-plane limit), else the REMUS 100's rudder and stern plane; then the propeller."""
+    rudder = sc.get("rudder_limit_deg", DEFAULT_RUDDER_LIMIT_DEG)
+    stern = sc.get("stern_limit_deg", DEFAULT_STERN_LIMIT_DEG)
+    if sc.get("model") == "torpedo" and "delta_1_rad" in log:
+        roll = sc.get("tail_roll_deg", 0.0)
+        names = (" top rudder", " bottom rudder", " port stern plane", " starboard stern plane") if roll == 0 else ("",) * 4
+        mounts = [f"mount {(base + roll) % 360:g}°{name}" for base, name in zip((270, 90, 180, 0), names)]
+        rows = [(np.degrees(log[f"delta_{k}_rad"]), np.degrees(log[f"delta_{k}_cmd_rad"]),
+                 f"fin {k} delta_{k} [deg]\n({mounts[k - 1]})", rudder if k <= 2 else stern, "°", True)
+                for k in range(1, 5)]
+    else:
+        rows = [(np.degrees(log["delta_r_rad"]), np.degrees(log["delta_r_cmd_rad"]), "rudder delta_r [deg]", rudder,
+                 "°", True),
+                (np.degrees(log["delta_s_rad"]), np.degrees(log["delta_s_cmd_rad"]), "stern plane delta_s [deg]", stern,
+                 "°", True)]
+    rows.append((log["n_rpm"], log["n_cmd_rpm"], "propeller n [rpm]", sc.get("rpm_limit", DEFAULT_RPM_LIMIT), " rpm",
+                 False))
+    return rows
+
+
 def fig_actuators(log, sc, summary, switches, out_dir):
     t = log["t_s"]
-    fig, axes = plt.subplots(3, 1, figsize=(10, 8.5), sharex=True)
-    rows = ((axes[0], np.degrees(log["delta_r_rad"]), np.degrees(log["delta_r_cmd_rad"]), "rudder delta_r [deg]",
-             sc.get("rudder_limit_deg", DEFAULT_RUDDER_LIMIT_DEG), "°"),
-            (axes[1], np.degrees(log["delta_s_rad"]), np.degrees(log["delta_s_cmd_rad"]), "stern plane delta_s [deg]",
-             sc.get("stern_limit_deg", DEFAULT_STERN_LIMIT_DEG), "°"),
-            (axes[2], log["n_rpm"], log["n_cmd_rpm"], "propeller n [rpm]", sc.get("rpm_limit", DEFAULT_RPM_LIMIT),
-             " rpm"))
-    for k, (ax, actual, command, ylabel, limit, unit) in enumerate(rows):
+    rows = actuator_rows(log, sc)
+    fig, axes = plt.subplots(len(rows), 1, figsize=(10, 2.8 * len(rows) + 0.1), sharex=True)
+    for ax, (actual, command, ylabel, limit, unit, symmetric) in zip(axes, rows):
         ax.plot(t, command, color="black", ls="--", lw=1.0, label="commanded")
         ax.plot(t, actual, color="tab:blue", lw=1.4, label="actual (actuator state)")
-        if k < 2 or np.max(np.abs(command)) > 0.8 * limit:
-            for sgn in (1, -1) if k < 2 else (1,):
+        if symmetric or np.max(np.abs(command)) > 0.8 * limit:
+            for sgn in (1, -1) if symmetric else (1,):
                 ax.axhline(sgn * limit, color="tab:red", lw=1.0, ls="-.",
                            label=f"limit ±{limit:g}{unit}" if sgn == 1 else None)
+        if symmetric:
+            ax.set_ylim(-1.15 * limit, 1.15 * limit)
         mark_switches(ax, switches, label=False)
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize=8)
-    for ax, limit in ((axes[0], rows[0][4]), (axes[1], rows[1][4])):
-        ax.set_ylim(-1.15 * limit, 1.15 * limit)
     label_switches(axes[0], switches)
     axes[0].set_title(run_title(summary, "Actuators: commanded vs actual"))
-    axes[2].set_xlabel("time t [s] (dotted: segment switches)")
+    axes[-1].set_xlabel("time t [s] (dotted: segment switches)")
     fig.tight_layout()
     return save(fig, out_dir, "actuators.png")
 

@@ -13,7 +13,7 @@ namespace {
 class PyPlant {
  public:
   explicit PyPlant(const ScenarioHandle& h)
-      : plant_(sim::makeRemus100(h.scenario.vehicle.params), integratorOf(h.scenario)) {
+      : plant_(sim::makeRemus100(remusParamsOf(h.scenario)), integratorOf(h.scenario)) {
     setState(initialStateOf(h.scenario));
   }
   void setState(const sim::PlantState& x) {
@@ -39,6 +39,14 @@ class PyPlant {
   const sim::Plant& plant() const { return plant_; }
 
  private:
+  // This binding steps the REMUS 100 (auvlos.run flies every model).
+  static const sim::Remus100Params& remusParamsOf(const sim::Scenario& s) {
+    if (s.vehicle.model != sim::VehicleModel::kRemus100) {
+      throw py::value_error(std::string("Plant: binds the remus100 model only (vehicle.model is ") +
+                            sim::toString(s.vehicle.model) + "); auvlos.run flies every model");
+    }
+    return s.vehicle.params;
+  }
   static sim::IntegratorOptions integratorOf(const sim::Scenario& s) {
     sim::IntegratorOptions io;
     io.method = s.sim.integrator;
@@ -77,7 +85,8 @@ void bindPlant(py::module_& m) {
   py::class_<PyPlant>(m, "Plant", R"doc(
 The REMUS 100 6-DOF plant of the simulator (RK4 or dopri5 at the scenario's choice), for closing
 a loop from Python. Commands and current are held over each step. A refused step raises
-StatusError (.status e.g. 'pitch_singular'); the state is then unchanged.)doc")
+StatusError (.status e.g. 'pitch_singular'); the state is then unchanged. A scenario whose
+vehicle.model is not remus100 raises ValueError (auvlos.run flies every model).)doc")
       .def(py::init<const ScenarioHandle&>(), py::arg("scenario"),
            "The scenario's vehicle and integrator, at its initial state.")
       .def("step", &PyPlant::step, py::arg("rudder_rad"), py::arg("stern_plane_rad"), py::arg("rpm"), py::arg("dt_s"),

@@ -51,11 +51,11 @@ constexpr std::array<ColumnDoc, kCsvColumns.size()> kColumnDocs{{
     {"float64", "rad/s", "roll rate p"},
     {"float64", "rad/s", "pitch rate q"},
     {"float64", "rad/s", "yaw rate r"},
-    {"float64", "rad", "rudder state delta_r, > 0 turns to starboard"},
-    {"float64", "rad", "stern-plane state delta_s, > 0 nose down"},
+    {"float64", "rad", "rudder state delta_r (the fins' equivalent), > 0 turns to starboard"},
+    {"float64", "rad", "stern-plane state delta_s (the fins' equivalent), > 0 nose down"},
     {"float64", "rpm", "propeller state n"},
-    {"float64", "rad", "rudder command"},
-    {"float64", "rad", "stern-plane command"},
+    {"float64", "rad", "rudder command (the autopilot's)"},
+    {"float64", "rad", "stern-plane command (the autopilot's)"},
     {"float64", "rpm", "propeller command"},
     {"float64", "rad", "heading command psi_d"},
     {"float64", "rad", "pitch command theta_d (guidance or depth hold)"},
@@ -79,6 +79,14 @@ constexpr std::array<ColumnDoc, kCsvColumns.size()> kColumnDocs{{
     {"float64", "m/s", "navigation sample: sway v"},
     {"float64", "rad/s", "navigation sample: pitch rate q"},
     {"float64", "rad/s", "navigation sample: yaw rate r"},
+    {"float64", "rad", "fin 1 state (mount 270 deg: top rudder), > 0 turns to starboard"},
+    {"float64", "rad", "fin 2 state (mount 90 deg: bottom rudder), > 0 turns to port"},
+    {"float64", "rad", "fin 3 state (mount 180 deg: port stern plane), > 0 nose up"},
+    {"float64", "rad", "fin 4 state (mount 0 deg: starboard stern plane), > 0 nose down"},
+    {"float64", "rad", "fin 1 command after the allocation"},
+    {"float64", "rad", "fin 2 command after the allocation"},
+    {"float64", "rad", "fin 3 command after the allocation"},
+    {"float64", "rad", "fin 4 command after the allocation"},
 }};
 
 constexpr std::size_t kSegmentColumn = 22;
@@ -173,6 +181,11 @@ class ColumnObserver : public sim::Observer {
     for (const double v : {n.pos_ned.x(), n.pos_ned.y(), n.pos_ned.z(), n.roll_rad, n.pitch_rad, n.heading_rad,
                            n.surge_mps, n.sway_mps, n.pitch_rate_radps, n.yaw_rate_radps}) {
       num(v);
+    }
+    for (const auto* fins : {&s.fins_rad, &s.fin_commands_rad}) {
+      for (const double v : *fins) {
+        num(v);
+      }
     }
   }
 

@@ -73,6 +73,12 @@ void CsvLog::write(const TickSample& s) {
     line_ += ',';
     appendExactNumber(line_, v);
   }
+  for (const auto* fins : {&s.fins_rad, &s.fin_commands_rad}) {
+    for (const double v : *fins) {
+      line_ += ',';
+      appendNumber(line_, v);
+    }
+  }
   line_ += '\n';
   file_.stream() << line_;
 }

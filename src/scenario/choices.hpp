@@ -69,6 +69,17 @@ inline const Choices<PathSource>& choices<PathSource>() {
                                      {"path_field", PathSource::kPathField}};
   return c;
 }
+template <>
+inline const Choices<VehicleModel>& choices<VehicleModel>() {
+  static const Choices<VehicleModel> c{{toString(VehicleModel::kRemus100), VehicleModel::kRemus100},
+                                       {toString(VehicleModel::kTorpedo), VehicleModel::kTorpedo}};
+  return c;
+}
+template <>
+inline const Choices<FinSpeed>& choices<FinSpeed>() {
+  static const Choices<FinSpeed> c{{"published", FinSpeed::kSumOfSquares}, {"projected", FinSpeed::kProjected}};
+  return c;
+}
 
 template <class E>
 const char* nameOf(E value) noexcept {

@@ -9,10 +9,12 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "auvlos/mission/mission.hpp"
 #include "auvlos/sim/nav/nav_faults.hpp"
 #include "auvlos/sim/plant/plant.hpp"
+#include "auvlos/sim/plant/vehicle.hpp"
 #include "auvlos/sim/scenario/mission_setup.hpp"
 
 #include "../detail/checks.hpp"
@@ -64,16 +66,16 @@ MissionStatus planPathFor(const Scenario& s, Path& path) {
 }
 
 /// The navigation state the tick sees, from the plant state.
-NavState<double> navOf(const PlantState& x) {
+NavState<double> navOf(const Vec6<double>& eta, const Vec6<double>& nu) {
   NavState<double> nav;
-  nav.pos_ned = x.eta.head<3>();
-  nav.roll_rad = x.eta[3];
-  nav.pitch_rad = x.eta[4];
-  nav.heading_rad = x.eta[5];
-  nav.surge_mps = x.nu[0];
-  nav.sway_mps = x.nu[1];
-  nav.pitch_rate_radps = x.nu[4];
-  nav.yaw_rate_radps = x.nu[5];
+  nav.pos_ned = eta.head<3>();
+  nav.roll_rad = eta[3];
+  nav.pitch_rad = eta[4];
+  nav.heading_rad = eta[5];
+  nav.surge_mps = nu[0];
+  nav.sway_mps = nu[1];
+  nav.pitch_rate_radps = nu[4];
+  nav.yaw_rate_radps = nu[5];
   return nav;
 }
 
@@ -85,13 +87,15 @@ ActuatorCommand plantCommand(const auvlos::ActuatorCommand<double>& c) {
   return p;
 }
 
-PlantState initialState(const Scenario& s) {
-  PlantState x;
-  x.eta.head<3>() = s.initial.pos_ned_m;
-  x.eta[4] = s.initial.pitch_rad;
-  x.eta[5] = s.initial.heading_rad;
-  x.nu[0] = s.initial.speed_mps;
-  return x;
+/// The initial pose η and velocity ν (actuators at rest).
+std::pair<Vec6<double>, Vec6<double>> initialState(const Scenario& s) {
+  Vec6<double> eta = Vec6<double>::Zero();
+  Vec6<double> nu = Vec6<double>::Zero();
+  eta.head<3>() = s.initial.pos_ned_m;
+  eta[4] = s.initial.pitch_rad;
+  eta[5] = s.initial.heading_rad;
+  nu[0] = s.initial.speed_mps;
+  return {eta, nu};
 }
 
 /// The navigation-health counts of the summary.
@@ -105,16 +109,19 @@ void countNav(Summary& sum, const NavCheck<double>& nav, bool fault_active) {
   sum.nav_held_ticks += nav.action == NavAction::kHold ? 1 : 0;
 }
 
-TickSample sampleOf(double t_s, const PlantState& x, const NavState<double>& nav_sample,
+TickSample sampleOf(double t_s, const VehiclePlant& plant, const NavState<double>& nav_sample,
                     const MissionOutput<double>& o) {
   const auvlos::ActuatorCommand<double>& c = o.command;
   const LosOutput<double>& g = o.guidance;
   TickSample smp;
   smp.t_s = t_s;
-  smp.eta = x.eta;
-  smp.nu = x.nu;
-  smp.actuators = Vec3<double>(x.rudder_rad, x.stern_plane_rad, x.rpm);
+  smp.eta = plant.eta();
+  smp.nu = plant.nu();
+  const ActuatorReadout a = plant.actuators(plantCommand(c));
+  smp.actuators = Vec3<double>(a.rudder_rad, a.stern_plane_rad, a.rpm);
   smp.commands = Vec3<double>(c.rudder_rad, c.stern_plane_rad, c.rpm);
+  smp.fins_rad = a.fin_rad;
+  smp.fin_commands_rad = a.fin_cmd_rad;
   smp.psi_d_rad = o.reference.heading_rad;
   smp.theta_d_rad = c.pitch_cmd_rad;  // from guidance, or from depth hold
   smp.u_d_mps = o.reference.speed_mps;
@@ -203,7 +210,7 @@ MissionStatus plantFailure(PlantStatus p) {
 
 /// Integrate the plant over one control period in equal sub-steps of at most kMaxPlantStep_s,
 /// the command and the current held over the period.
-PlantStatus stepPlant(Plant& plant, const ActuatorCommand& cmd, const Current& c, double dt_s) {
+PlantStatus stepPlant(VehiclePlant& plant, const ActuatorCommand& cmd, const Current& c, double dt_s) {
   const auto n = static_cast<int>(std::ceil(dt_s / kMaxPlantStep_s - 1e-9));
   const double h = dt_s / static_cast<double>(std::max(1, n));
   for (int i = 0; i < std::max(1, n); ++i) {
@@ -246,11 +253,11 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     return result;
   }
 
-  const Remus100Model model = makeRemus100(s.vehicle.params);
   IntegratorOptions io;
   io.method = s.sim.integrator;
-  Plant plant(model, io);
-  if (plant.setState(initialState(s)) != PlantStatus::kOk) {
+  VehiclePlant plant(s.vehicle, io);
+  const auto [eta0, nu0] = initialState(s);
+  if (plant.setState(eta0, nu0) != PlantStatus::kOk) {
     throw std::invalid_argument("initial: the plant refused the initial state");
   }
   CurrentModelParams cp = s.current;
@@ -276,11 +283,10 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   long k = 0;
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;
-    const PlantState& x = plant.state();
-    const Vec3<double> pos = x.eta.head<3>();
+    const Vec3<double> pos = plant.eta().head<3>();
     // Navigation: truth -> noise and faults -> the core's tick (health check, path source,
     // controllers) -> commands.
-    const NavState<double> nav_sample = nav_source.sample(t, navOf(x));
+    const NavState<double> nav_sample = nav_source.sample(t, navOf(plant.eta(), plant.nu()));
     const MissionOutput<double> out = mission->update(nav_sample, dt);
     const NavCheck<double>& nav = out.navigation;
     countNav(sum, nav, nav_source.faultActive(t));
@@ -323,7 +329,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       last = false;
     }
     if (last || k % steps_per_log == 0) {
-      observer.onSample(sampleOf(t, x, nav_sample, out));
+      observer.onSample(sampleOf(t, plant, nav_sample, out));
     }
     if (last) {
       sum.sim_time_s = t;
@@ -341,7 +347,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     }
     const Current c = current.sample(dt);
     const PlantStatus plant_status = stepPlant(plant, cmd, c, dt);
-    const double z_next = plant.state().eta[2];
+    const double z_next = plant.eta()[2];
     const double seabed = s.environment.seabed_depth_m;
     const bool surfaced = plant_status == PlantStatus::kOk && z_next < 0.0;
     const bool grounded = plant_status == PlantStatus::kOk && seabed > 0.0 && z_next >= seabed;
@@ -359,7 +365,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       sum.final_position_error_m = path.size() > 0 ? (pos - path.position(path.size() - 1)).norm() : std::hypot(y_e, z_e);
       break;
     }
-    flown_m += (plant.state().eta.head<3>() - pos).norm();
+    flown_m += (plant.eta().head<3>() - pos).norm();
   }
   result.status = status;
   sum.status = toString(status);

@@ -20,9 +20,10 @@ def run(three_wp_path):
 def test_columns_are_the_csv_header_in_order(run):
     names = [c[0] for c in auvlos.LOG_COLUMNS]
     assert list(run.log) == names
-    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 41
-    assert names[-10:] == ["nav_x_m", "nav_y_m", "nav_z_m", "nav_phi_rad", "nav_theta_rad", "nav_psi_rad",
-                           "nav_u_mps", "nav_v_mps", "nav_q_radps", "nav_r_radps"]
+    assert names[:4] == ["t_s", "x_m", "y_m", "z_m"] and len(names) == 49
+    assert names[-18:-8] == ["nav_x_m", "nav_y_m", "nav_z_m", "nav_phi_rad", "nav_theta_rad", "nav_psi_rad",
+                             "nav_u_mps", "nav_v_mps", "nav_q_radps", "nav_r_radps"]
+    assert names[-8:] == [f"delta_{k}_rad" for k in range(1, 5)] + [f"delta_{k}_cmd_rad" for k in range(1, 5)]
 
 
 def test_dtypes_are_the_documented_ones(run):
@@ -58,6 +59,10 @@ def test_values_are_in_their_units(run, three_wp_path):
     assert 500 < np.median(log["n_rpm"]) < 1500  # propeller in rpm
     assert np.allclose(log["V_e_m2"], 0.5 * (log["y_e_m"] ** 2 + log["z_e_m"] ** 2), rtol=1e-12, atol=1e-12)
     assert set(np.unique(log["segment"])) == {0, 1, 2}
+    # The REMUS 100's fin pairs in the per-fin columns: (delta_r, -delta_r, -delta_s, delta_s).
+    for k, (col, sign) in enumerate((("delta_r", 1), ("delta_r", -1), ("delta_s", -1), ("delta_s", 1)), start=1):
+        assert np.array_equal(log[f"delta_{k}_rad"], sign * log[f"{col}_rad"])
+        assert np.array_equal(log[f"delta_{k}_cmd_rad"], sign * log[f"{col}_cmd_rad"])
     assert log["status"][-1] == "finished" and set(log["status"][:-1]) == {"ok"}
     assert set(log["nav_health"]) == {"ok"} and set(log["nav_action"]) == {"use"}
     assert np.array_equal(log["nav_x_m"], log["x_m"]) and np.array_equal(log["nav_v_mps"], log["v_mps"])  # no noise
@@ -81,3 +86,22 @@ def test_arrays_own_their_memory_after_the_run(three_wp_path):
     del log
     assert x[-1] > 500.0  # the buffer lives with the array
     x[0] = 1.0  # and is writable
+
+
+def test_torpedo_fins_follow_the_allocation(source_dir):
+    """The torpedo's four fins are commanded (delta_r, -delta_r, -delta_s, delta_s) from the
+    autopilot's rudder and stern-plane commands (docs/simulator.md, Vehicles)."""
+    run = auvlos.run(auvlos.load_scenario(source_dir / "scenarios" / "three_wp_torpedo.yaml"))
+    assert run.status == "completed"
+    log = run.log
+    for k, (col, sign) in enumerate((("delta_r", 1), ("delta_r", -1), ("delta_s", -1), ("delta_s", 1)), start=1):
+        assert np.array_equal(log[f"delta_{k}_cmd_rad"], sign * log[f"{col}_cmd_rad"])
+        assert np.all(np.abs(log[f"delta_{k}_rad"]) <= math.radians(15) + 1e-12)  # held within the fin limit
+    # The fins realise the generalised deflections: delta_r = (delta_1 - delta_2) / 2.
+    assert np.allclose(log["delta_r_rad"], 0.5 * (log["delta_1_rad"] - log["delta_2_rad"]), rtol=0, atol=1e-8)
+    assert np.max(np.abs(log["delta_1_rad"])) > math.radians(10)  # the corners use the rudders
+
+
+def test_the_python_plant_refuses_a_torpedo_scenario(source_dir):
+    with pytest.raises(ValueError, match="remus100"):
+        auvlos.Plant(auvlos.load_scenario(source_dir / "scenarios" / "three_wp_torpedo.yaml"))

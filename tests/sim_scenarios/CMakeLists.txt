@@ -22,6 +22,17 @@ endfunction()
 # the last waypoint met at its end plane.
 auvlos_scenario_test(three_wp 0 "reached=true" "waypoints_reached=3" "waypoints_passed=0" "cross_track_rms_m<3" "cross_track_max_m<10"
                      "vertical_track_max_m<0.5" "final_position_error_m<0.5")
+# The torpedo: its fins allocated as (delta_r, -delta_r, -delta_s, delta_s) make the REMUS 100's
+# side force and moments without its fin drag (torpedo.md: full-rudder turn 3.40 against 3.35
+# deg/s), so the same mission flown with the same gains meets the same bounds.
+auvlos_scenario_test(three_wp_torpedo 0 "reached=true" "waypoints_reached=3" "waypoints_passed=0" "cross_track_rms_m<3"
+                     "cross_track_max_m<10" "vertical_track_max_m<0.5" "final_position_error_m<0.5")
+# A 2.5 m, 0.3 m hull with the published (unscaled) fins turns at 15 deg rudder on a radius of
+# R = 85 m at 1.25 m/s (docs/simulator.md, measured). Switching at the corner, a 45 deg turn at
+# that radius ends R (1 - cos 45 deg) = 25 m off the new leg: the overshoot cannot be smaller and
+# the mission still completes with every waypoint reached.
+auvlos_scenario_test(three_wp_torpedo_2_5m 0 "reached=true" "waypoints_reached=3" "waypoints_passed=0"
+                     "cross_track_max_m>20" "cross_track_max_m<35" "vertical_track_max_m<0.5" "final_position_error_m<0.5")
 auvlos_scenario_test(depth_3d 0 "reached=true" "waypoints_reached=3" "vertical_track_rms_m<0.5" "vertical_track_max_m<1")
 # Plain LOS in the 0.4 m/s cross current settles where its heading atan(y_e / Delta) crabs
 # against the current: sin(psi) = V_c / u_r with u_r = 1.3 + 0.4 sin(psi) through the water,
@@ -29,6 +40,10 @@ auvlos_scenario_test(depth_3d 0 "reached=true" "waypoints_reached=3" "vertical_t
 auvlos_scenario_test(cross_current_los 0 "reached=true" "final_position_error_m>4" "final_position_error_m<5"
                      "cross_track_rms_m>4")
 auvlos_scenario_test(cross_current_alos 0 "reached=true" "final_position_error_m<0.5" "cross_track_rms_m<1.5")
+# The crab geometry does not depend on the vehicle: the torpedo settles at the same 4.4 m.
+auvlos_scenario_test(cross_current_los_torpedo 0 "reached=true" "final_position_error_m>4" "final_position_error_m<5"
+                     "cross_track_rms_m>4")
+auvlos_scenario_test(cross_current_alos_torpedo 0 "reached=true" "final_position_error_m<0.5" "cross_track_rms_m<1.5")
 # Survey: legs re-captured after each corner and flown within about 1 m RMS; the radius rule
 # switches when the remaining along-track distance is R = 20 m, so each corner is left at
 # sqrt(R^2 + y_e^2) from it: a hair over R (passed) or at R (reached); never more than

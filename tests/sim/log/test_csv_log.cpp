@@ -69,6 +69,8 @@ TEST_CASE("the log header names every column with its unit in the documented ord
     s.status = "finished";
     s.nav.pos_ned << 1.0 / 3.0, -2.5, 1e-300;  // printed to read back exactly
     s.nav.sway_mps = std::numeric_limits<double>::quiet_NaN();
+    s.fins_rad = {0.25, -0.25, 0.0, 0.0};
+    s.fin_commands_rad = {0.0, 0.0, -0.125, 0.125};
     log.write(s);
     log.commit();
   }
@@ -78,10 +80,12 @@ TEST_CASE("the log header names every column with its unit in the documented ord
         "t_s,x_m,y_m,z_m,phi_rad,theta_rad,psi_rad,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps,"
         "delta_r_rad,delta_s_rad,n_rpm,delta_r_cmd_rad,delta_s_cmd_rad,n_cmd_rpm,psi_d_rad,theta_d_rad,"
         "u_d_mps,segment,x_e_m,y_e_m,z_e_m,V_e_m2,status,nav_health,nav_action,nav_fix_age_s,"
-        "nav_x_m,nav_y_m,nav_z_m,nav_phi_rad,nav_theta_rad,nav_psi_rad,nav_u_mps,nav_v_mps,nav_q_radps,nav_r_radps");
+        "nav_x_m,nav_y_m,nav_z_m,nav_phi_rad,nav_theta_rad,nav_psi_rad,nav_u_mps,nav_v_mps,nav_q_radps,nav_r_radps,"
+        "delta_1_rad,delta_2_rad,delta_3_rad,delta_4_rad,"
+        "delta_1_cmd_rad,delta_2_cmd_rad,delta_3_cmd_rad,delta_4_cmd_rad");
   CHECK(text.substr(header.size() + 1) ==
         "0.5,1,2,3,0.1,0.2,0.3,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,2,0,0,0,0,finished,ok,use,0,"
-        "0.3333333333333333,-2.5,1e-300,0,0,0,0,nan,0,0\n");
+        "0.3333333333333333,-2.5,1e-300,0,0,0,0,nan,0,0,0.25,-0.25,0,0,0,0,-0.125,0.125\n");
   // The shortest round-trip form: 1/3 comes back as the same double.
   CHECK(std::stod("0.3333333333333333") == 1.0 / 3.0);
   std::remove(path.c_str());

@@ -146,7 +146,7 @@ TEST_CASE("keys left out take the documented defaults", "[scenario]") {
   const Scenario s = loadScenarioFromString("waypoints: [[0, 0, 0], [300, 0, 0]]\n", "scenarios/mini.yaml");
   CHECK(s.name == "mini");  // the file stem
   CHECK_THAT(s.mission.guidance.default_speed_mps, WithinAbs(1.3, 1e-15));  // the seed's mission speed
-  CHECK(s.vehicle.model == "remus100");
+  CHECK(s.vehicle.model == auvlos::sim::VehicleModel::kRemus100);
   CHECK(s.mission.guidance.horizontal.law == auvlos::LosLaw::kPlain);
   CHECK(s.mission.guidance.vertical_mode == auvlos::VerticalMode::kCoupled);
   CHECK(s.mission.guidance.switch_rule == auvlos::SwitchRule::kAlongTrackFraction);
@@ -196,7 +196,7 @@ TEST_CASE("every file of the malformed corpus gives its one message with file li
       {"missing_value.yaml", "missing_value.yaml:4: key 'current.speed_mps': missing value"},
       {"not_a_section.yaml", "not_a_section.yaml:3: key 'guidance': must be a map of keys (got 3)"},
       {"bad_integer.yaml", "bad_integer.yaml:4: key 'sim.seed': must be an integer (got 1.5)"},
-      {"bad_vehicle.yaml", "bad_vehicle.yaml:3: key 'vehicle.model': must be one of remus100 (got remus600)"},
+      {"bad_vehicle.yaml", "bad_vehicle.yaml:3: key 'vehicle.model': must be one of remus100|torpedo (got remus600)"},
       // Refused by the core's own validation (checkCoreParams), or beyond the sim's capacities.
       {"lqr_not_converged.yaml",
        "lqr_not_converged.yaml:6: key 'control.heading.lqr': rejected by the LQR heading controller"},
@@ -394,4 +394,58 @@ navigation:
              Contains("key 'navigation.faults[0].offset_m': missing required value (a jump needs its offset)"));
   CHECK_THAT(errorOf("waypoints: [[0, 0, 5], [200, 0, 5]]\nnavigation: {faults: [{type: stuck, t_s: 1, duration_s: 1}]}\n"),
              Contains("key 'navigation.faults[0].type': must be one of drop|freeze|nan|jump (got stuck)"));
+}
+
+TEST_CASE("the vehicle section selects the model and sets the geometry of both models", "[scenario][vehicle]") {
+  const Scenario s = loadScenarioFromString(R"(waypoints: [[0, 0, 5], [200, 0, 5]]
+vehicle:
+  model: torpedo
+  length_m: 2.5
+  diameter_m: 0.3
+  rudder_limit_deg: 20
+  stern_plane_limit_deg: 12
+  fin_area_m2: 0.01
+  torpedo: {tail_roll_deg: 45, fin_speed: projected, propeller_time_constant_s: 0.5, fin_x_from_tail_m: 0.1}
+)",
+                                            "vehicle.yaml");
+  using auvlos::sim::FinSpeed;
+  using auvlos::sim::VehicleModel;
+  const auto& t = s.vehicle.torpedo;
+  CHECK(s.vehicle.model == VehicleModel::kTorpedo);
+  CHECK(t.hull.length_m == 2.5);
+  CHECK(s.vehicle.params.length_m == 2.5);  // a key both models have sets both
+  CHECK(t.hull.diameter_m == 0.3);
+  CHECK(t.fin_speed == FinSpeed::kProjected);
+  CHECK(t.hull.propeller_time_constant_s == 0.5);
+  CHECK(s.vehicle.params.propeller_time_constant_s == 1.0);  // the REMUS 100's own key, untouched
+  const double mounts_deg[4] = {315, 135, 225, 45};  // the published 270, 90, 180, 0 turned by 45
+  for (std::size_t k = 0; k < 4; ++k) {
+    CHECK_THAT(t.fins[k].mount_angle_rad, WithinAbs(mounts_deg[k] * kDeg, 1e-12));
+    CHECK(t.fins[k].area_m2 == 0.01);
+    CHECK(t.fins[k].x_from_tail_m == 0.1);
+    CHECK_THAT(t.fins[k].limit_rad, WithinRel((k < 2 ? 20 : 12) * kDeg, 1e-12));  // rudders 1, 2; planes 3, 4
+  }
+  // The controllers saturate at the fins' limits.
+  CHECK(s.mission.control.heading_smc.rudder_limit_rad == t.fins[0].limit_rad);
+  CHECK(s.mission.control.pitch.stern_plane_limit_rad == t.fins[2].limit_rad);
+  // Defaults: the REMUS 100, the published torpedo.
+  const Scenario d = loadScenarioFromString("waypoints: [[0, 0, 5], [200, 0, 5]]\n", "default.yaml");
+  CHECK(d.vehicle.model == VehicleModel::kRemus100);
+  CHECK(d.vehicle.torpedo.hull.propeller_time_constant_s == 0.1);
+  CHECK(d.vehicle.torpedo.fin_speed == FinSpeed::kSumOfSquares);
+}
+
+TEST_CASE("a bad vehicle key gives its file line and key", "[scenario][vehicle]") {
+  const std::string head = "waypoints: [[0, 0, 5], [200, 0, 5]]\nvehicle:\n";
+  CHECK(errorOf(head + "  length_m: 0.2\n") ==
+        "inline.yaml:3: key 'vehicle.length_m': must be [0.5, 10] (got 0.2)");
+  CHECK(errorOf(head + "  length_m: 1.0\n  diameter_m: 0.5\n") ==
+        "inline.yaml:4: key 'vehicle.diameter_m': the hull must be slender, diameter_m <= length_m / 4 (got d = 0.5 m, L = 1 m)");
+  CHECK(errorOf(head + "  torpedo: {fin_x_from_tail_m: 2}\n") ==
+        "inline.yaml:3: key 'vehicle.torpedo.fin_x_from_tail_m': must be less than vehicle.length_m = 1.6 (got 2)");
+  CHECK(errorOf(head + "  torpedo: {fin_speed: fast}\n") ==
+        "inline.yaml:3: key 'vehicle.torpedo.fin_speed': must be one of published|projected (got fast)");
+  CHECK(errorOf(head + "  torpedo: {tail_roll_deg: 120}\n") ==
+        "inline.yaml:3: key 'vehicle.torpedo.tail_roll_deg': must be [-90, 90] (got 120)");
+  CHECK(errorOf(head + "  torpedo: {fins: 4}\n") == "inline.yaml:3: key 'vehicle.torpedo.fins': unknown key");
 }

@@ -15,7 +15,7 @@ namespace auvlos::sim {
 
 /// The column names, in order.
 /// Columns are only ever appended at the end, so readers by position keep working.
-inline constexpr std::array<const char*, 41> kCsvColumns{
+inline constexpr std::array<const char*, 49> kCsvColumns{
     "t_s",         "x_m",         "y_m",          "z_m",          "phi_rad",         "theta_rad",
     "psi_rad",     "u_mps",       "v_mps",        "w_mps",        "p_radps",         "q_radps",
     "r_radps",     "delta_r_rad", "delta_s_rad",  "n_rpm",        "delta_r_cmd_rad", "delta_s_cmd_rad",
@@ -25,7 +25,10 @@ inline constexpr std::array<const char*, 41> kCsvColumns{
     // The navigation sample the tick was given (noise and faults included), printed so that it
     // reads back to the same double: auvreplay feeds these to the Mission bit for bit.
     "nav_x_m",     "nav_y_m",     "nav_z_m",      "nav_phi_rad",  "nav_theta_rad",   "nav_psi_rad",
-    "nav_u_mps",   "nav_v_mps",   "nav_q_radps",  "nav_r_radps"};
+    "nav_u_mps",   "nav_v_mps",   "nav_q_radps",  "nav_r_radps",
+    // Each tail fin's state and allocated command (torpedo per-fin convention, vehicle.hpp).
+    "delta_1_rad", "delta_2_rad", "delta_3_rad",  "delta_4_rad",
+    "delta_1_cmd_rad", "delta_2_cmd_rad", "delta_3_cmd_rad", "delta_4_cmd_rad"};
 
 /// Append `value` with 9 significant digits ("%.9g"-like, shortest of fixed/scientific).
 void appendNumber(std::string& out, double value);

@@ -2,6 +2,8 @@
 /// One logged tick of a closed-loop run: plant state, actuators, commands, guidance outputs.
 #pragma once
 
+#include <array>
+
 #include "auvlos/nav/nav_state.hpp"
 #include "auvlos/types.hpp"
 
@@ -12,8 +14,8 @@ struct TickSample {
   double t_s{0.0};                                ///< simulated time [s]
   Vec6<double> eta{Vec6<double>::Zero()};         ///< x, y, z [m] (NED), phi, theta, psi [rad]
   Vec6<double> nu{Vec6<double>::Zero()};          ///< u, v, w [m/s], p, q, r [rad/s] (body)
-  Vec3<double> actuators{Vec3<double>::Zero()};   ///< delta_r, delta_s [rad], n [rpm] (states)
-  Vec3<double> commands{Vec3<double>::Zero()};    ///< delta_r, delta_s [rad], n [rpm] (commanded)
+  Vec3<double> actuators{Vec3<double>::Zero()};   ///< delta_r, delta_s [rad] the fins realise, n [rpm] (states)
+  Vec3<double> commands{Vec3<double>::Zero()};    ///< delta_r, delta_s [rad], n [rpm] (the autopilot's command)
   double psi_d_rad{0.0};                          ///< heading command [rad]
   double theta_d_rad{0.0};                        ///< pitch command [rad]
   double u_d_mps{0.0};                            ///< speed command [m/s]
@@ -25,6 +27,8 @@ struct TickSample {
   const char* nav_action{"use"};                  ///< use, dead_reckon or hold
   double nav_fix_age_s{0.0};                      ///< time since the last accepted position fix [s]
   NavState<double> nav{};                         ///< the navigation sample the tick was given
+  std::array<double, 4> fins_rad{};               ///< fin states delta_1 .. delta_4 [rad] (vehicle.hpp)
+  std::array<double, 4> fin_commands_rad{};       ///< fin commands after the allocation [rad]
 };
 
 }  // namespace auvlos::sim

@@ -19,6 +19,7 @@
 #include "auvlos/sim/plant/current.hpp"
 #include "auvlos/sim/plant/plant.hpp"
 #include "auvlos/sim/plant/remus100.hpp"
+#include "auvlos/sim/plant/vehicle.hpp"
 #include "auvlos/types.hpp"
 
 namespace auvlos::sim {
@@ -45,11 +46,6 @@ struct ScenarioWaypoint {
 struct ScenarioObstacle {
   Vec3<double> center_ned_m{Vec3<double>::Zero()};  ///< centre, NED [m]
   double radius_m{1.0};                             ///< radius [m]
-};
-
-struct VehicleConfig {
-  std::string model{"remus100"};  ///< plant model name (only "remus100")
-  Remus100Params params{};        ///< the model's constants; the file may override a few
 };
 
 struct InitialConfig {
@@ -107,7 +103,7 @@ struct Scenario {
   std::string name;                          ///< defaults to the file's stem
   std::string description;                   ///< free text
   std::string source_file;                   ///< the file it was loaded from (set by the loader)
-  VehicleConfig vehicle{};
+  VehicleConfig vehicle{};                   ///< the model flown and its constants (vehicle.hpp)
   InitialConfig initial{};
   PathSource path_source{PathSource::kWaypoints};
   std::vector<ScenarioWaypoint> waypoints;   ///< for kWaypoints
