@@ -137,8 +137,9 @@ class RunFilesObserver : public sim::Observer {
 /// `--performance`: the vehicle's open-loop figures (performance.hpp), one line each.
 int printPerformance(const sim::Scenario& scenario) {
   constexpr double kRadToDeg = 57.29577951308232;
-  const sim::Remus100Model model = sim::makeRemus100(scenario.vehicle.params);
-  const sim::SteadySpeed top = sim::measureSteadySpeed(model, model.params.rpm_limit);
+  const sim::VehicleConfig& vehicle = scenario.vehicle;
+  const sim::SteadySpeed top = sim::measureSteadySpeed(vehicle, vehicle.params.rpm_limit);
+  std::printf("vehicle %s\n", sim::toString(vehicle.model));
   std::printf("steady speed at the rpm limit %.0f rpm: %.3f m/s\n", top.rpm, top.speed_mps);
   std::vector<double> speeds{1.3, 1.5, 2.0};
   const double own = scenario.mission.guidance.default_speed_mps;
@@ -146,7 +147,10 @@ int printPerformance(const sim::Scenario& scenario) {
     speeds.push_back(own);
   }
   for (const double u : speeds) {
-    const sim::SteadyTurn t = sim::measureFullRudderTurn(model, u);
+    if (u > top.speed_mps) {  // out of this vehicle's reach (e.g. a long hull at the rpm limit)
+      continue;
+    }
+    const sim::SteadyTurn t = sim::measureFullRudderTurn(vehicle, u);
     std::printf("full rudder %.1f deg from %.2f m/s (%.0f rpm): %.2f deg/s, radius %.1f m, speed in the turn %.3f m/s\n",
                 t.rudder_rad * kRadToDeg, u, t.rpm, t.yaw_rate_radps * kRadToDeg, t.radius_m, t.speed_mps);
   }

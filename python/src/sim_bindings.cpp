@@ -53,11 +53,11 @@ constexpr std::array<ColumnDoc, kCsvColumns.size()> kColumnDocs{{
     {"float64", "rad/s", "roll rate p"},
     {"float64", "rad/s", "pitch rate q"},
     {"float64", "rad/s", "yaw rate r"},
-    {"float64", "rad", "rudder state delta_r, > 0 turns to starboard"},
-    {"float64", "rad", "stern-plane state delta_s, > 0 nose down"},
+    {"float64", "rad", "rudder state delta_r (the fins' equivalent), > 0 turns to starboard"},
+    {"float64", "rad", "stern-plane state delta_s (the fins' equivalent), > 0 nose down"},
     {"float64", "rpm", "propeller state n"},
-    {"float64", "rad", "rudder command"},
-    {"float64", "rad", "stern-plane command"},
+    {"float64", "rad", "rudder command (the autopilot's)"},
+    {"float64", "rad", "stern-plane command (the autopilot's)"},
     {"float64", "rpm", "propeller command"},
     {"float64", "rad", "heading command psi_d"},
     {"float64", "rad", "pitch command theta_d (guidance or depth hold)"},
@@ -84,11 +84,20 @@ constexpr std::array<ColumnDoc, kCsvColumns.size()> kColumnDocs{{
     {"int8", "-", "1 while the rudder command was at its limit"},
     {"int8", "-", "1 while the stern-plane command was at its limit"},
     {"int8", "-", "1 while the speed loop's propeller command was at the rpm limit"},
+    {"float64", "rad", "fin 1 state (mount 270 deg: top rudder), > 0 turns to starboard"},
+    {"float64", "rad", "fin 2 state (mount 90 deg: bottom rudder), > 0 turns to port"},
+    {"float64", "rad", "fin 3 state (mount 180 deg: port stern plane), > 0 nose up"},
+    {"float64", "rad", "fin 4 state (mount 0 deg: starboard stern plane), > 0 nose down"},
+    {"float64", "rad", "fin 1 command after the allocation"},
+    {"float64", "rad", "fin 2 command after the allocation"},
+    {"float64", "rad", "fin 3 command after the allocation"},
+    {"float64", "rad", "fin 4 command after the allocation"},
 }};
 
 constexpr std::size_t kSegmentColumn = 22;
 constexpr std::size_t kStatusColumn = 27;  // status, nav_health, nav_action: 27..29
 constexpr std::size_t kFlagColumn = 41;    // rudder, stern-plane, propeller saturation: 41..43
+// then the fins' states and commands, 44..51, numbers
 
 /// Names of a text column, as codes into a small table (the names are the core's static ones).
 class NameColumn {
@@ -186,6 +195,12 @@ class ColumnObserver : public sim::Observer {
     flags_[0].push_back(static_cast<std::int8_t>(s.rudder_saturated ? 1 : 0));
     flags_[1].push_back(static_cast<std::int8_t>(s.stern_plane_saturated ? 1 : 0));
     flags_[2].push_back(static_cast<std::int8_t>(s.propeller_saturated ? 1 : 0));
+    i = kFlagColumn + 3;
+    for (const auto* fins : {&s.fins_rad, &s.fin_commands_rad}) {
+      for (const double v : *fins) {
+        num(v);
+      }
+    }
   }
 
   void commitCsv() {
@@ -202,7 +217,7 @@ class ColumnObserver : public sim::Observer {
         out[kCsvColumns[c]] = adopt(std::move(segment_));
       } else if (c >= kStatusColumn && c < kStatusColumn + 3) {
         out[kCsvColumns[c]] = names_[c - kStatusColumn].array();
-      } else if (c >= kFlagColumn) {
+      } else if (c >= kFlagColumn && c < kFlagColumn + 3) {
         out[kCsvColumns[c]] = adopt(std::move(flags_[c - kFlagColumn]));
       } else {
         out[kCsvColumns[c]] = adopt(std::move(numbers_[c]));

@@ -76,6 +76,12 @@ void CsvLog::write(const TickSample& s) {
   for (const bool flag : {s.rudder_saturated, s.stern_plane_saturated, s.propeller_saturated}) {
     line_ += flag ? ",1" : ",0";
   }
+  for (const auto* fins : {&s.fins_rad, &s.fin_commands_rad}) {
+    for (const double v : *fins) {
+      line_ += ',';
+      appendNumber(line_, v);
+    }
+  }
   line_ += '\n';
   file_.stream() << line_;
 }

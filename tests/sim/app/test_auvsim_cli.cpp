@@ -94,6 +94,24 @@ TEST_CASE("a completed mission exits with 0 and writes both outputs", "[auvsim]"
   CHECK(readAll(out + "/summary.json").find("\"status\": \"completed\"") != std::string::npos);
 }
 
+TEST_CASE("auvsim --performance measures the scenario's own vehicle and only the speeds it can reach", "[auvsim]") {
+  // The 2.5 m torpedo hull: three times the REMUS 100's length at the same rpm limit, so its
+  // top speed is below 2 m/s (its hull drag grows with the wetted area faster than the thrust)
+  // and its full-rudder circle is several times wider (the fin moment grows with the tail arm
+  // but the yaw inertia with L^3). The REMUS 100 reaches 2 m/s.
+  const Run hull = auvsim(sourceDir() + "/scenarios/three_wp_torpedo_2_5m.yaml --performance");
+  INFO(hull.out << hull.err);
+  CHECK(hull.exit_code == 0);
+  CHECK(hull.out.find("vehicle torpedo\n") != std::string::npos);
+  CHECK(hull.out.find("from 1.30 m/s") != std::string::npos);
+  CHECK(hull.out.find("from 2.00 m/s") == std::string::npos);
+  const Run remus = auvsim(sourceDir() + "/scenarios/three_wp.yaml --performance");
+  CHECK(remus.exit_code == 0);
+  CHECK(remus.out.find("vehicle remus100\n") != std::string::npos);
+  CHECK(remus.out.find("from 2.00 m/s") != std::string::npos);
+  CHECK(remus.out != hull.out);
+}
+
 // --- hostile input ------------------------------------------------------------------------------
 
 namespace {

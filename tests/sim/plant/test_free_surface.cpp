@@ -10,6 +10,7 @@
 
 #include "auvlos/sim/plant/free_surface.hpp"
 #include "auvlos/sim/plant/plant.hpp"
+#include "auvlos/sim/plant/torpedo.hpp"
 
 namespace {
 
@@ -119,4 +120,23 @@ TEST_CASE("out of the water the propeller pushes nothing and the rudder turns no
   b = auvlos::sim::stateDerivative(model, idle, idle_c, Current{});
   CHECK(a.nu(0) == b.nu(0));
   CHECK(a.nu(5) == b.nu(5));
+}
+
+TEST_CASE("out of the water the torpedo's fins lift nothing; under water they do", "[plant][surface][torpedo]") {
+  const auto model = auvlos::sim::makeTorpedo();
+  auvlos::sim::TorpedoState x;
+  x.nu(0) = 1.3;
+  x.fin_rad = {0.2, -0.2, 0.0, 0.0};  // a rudder pair deflected: a yaw moment under water
+  auvlos::sim::TorpedoState idle = x;
+  idle.fin_rad = {};
+  const auvlos::sim::TorpedoCommand c{};
+  x.eta(2) = idle.eta(2) = 10.0;
+  auto a = auvlos::sim::stateDerivative(model, x, c, Current{});
+  auto b = auvlos::sim::stateDerivative(model, idle, c, Current{});
+  CHECK(std::fabs(a.nu(5) - b.nu(5)) > 0.05);
+  // The whole hull, fins included, a diameter above the surface: the fins give nothing.
+  x.eta(2) = idle.eta(2) = -0.2;
+  a = auvlos::sim::stateDerivative(model, x, c, Current{});
+  b = auvlos::sim::stateDerivative(model, idle, c, Current{});
+  CHECK(a.nu == b.nu);
 }

@@ -11,7 +11,7 @@
 
 namespace {
 
-using auvlos::sim::makeRemus100;
+using auvlos::sim::VehicleConfig;
 using auvlos::sim::measureFullRudderTurn;
 using auvlos::sim::measureSteadySpeed;
 using auvlos::sim::rpmForSteadySpeed;
@@ -23,9 +23,9 @@ constexpr double kRadToDeg = 180.0 / 3.141592653589793;
 }  // namespace
 
 TEST_CASE("the steady speed at the rpm limit is the published one and above the speed range", "[plant][performance]") {
-  const auto model = makeRemus100();
-  const auto top = measureSteadySpeed(model, 1.0e6);  // clipped to the limit
-  CHECK(top.rpm == model.params.rpm_limit);
+  const VehicleConfig remus;
+  const auto top = measureSteadySpeed(remus, 1.0e6);  // clipped to the limit
+  CHECK(top.rpm == remus.params.rpm_limit);
   // The reference remus100 model's published steady speed at 1525 rpm is 2.554 m/s (the table
   // of test_plant.cpp).
   CHECK_THAT(top.speed_mps, WithinRel(2.554, 0.005));
@@ -34,7 +34,7 @@ TEST_CASE("the steady speed at the rpm limit is the published one and above the 
 }
 
 TEST_CASE("the rpm of a steady speed inverts the published table", "[plant][performance]") {
-  const auto model = makeRemus100();
+  const VehicleConfig model;  // the REMUS 100
   // Published: 777 rpm gives 1.2996 m/s, 1200 rpm 2.009 m/s (reference remus100 model).
   CHECK_THAT(rpmForSteadySpeed(model, 1.2996), WithinRel(777.0, 0.005));
   CHECK_THAT(rpmForSteadySpeed(model, 2.009), WithinRel(1200.0, 0.005));
@@ -43,7 +43,7 @@ TEST_CASE("the rpm of a steady speed inverts the published table", "[plant][perf
 }
 
 TEST_CASE("full rudder turns the REMUS 100 at about 3.4 deg/s on a 22 m radius", "[plant][performance]") {
-  const auto model = makeRemus100();
+  const VehicleConfig model;  // the REMUS 100
   const auto turn = measureFullRudderTurn(model, 1.3);
   INFO("rate " << turn.yaw_rate_radps * kRadToDeg << " deg/s, radius " << turn.radius_m << " m, speed "
                << turn.speed_mps << " m/s");
@@ -66,7 +66,7 @@ TEST_CASE("the full-rudder radius hardly depends on the speed", "[plant][perform
   // R = U / r would not depend on U but for the linear damping: the yaw damping N_r r
   // (T_yaw = 1 s, remus100.hpp) does not fade with speed, so it slows the turn more at low
   // speed. The radius shrinks as the speed grows, by less than 15 % from 1.3 to 2 m/s.
-  const auto model = makeRemus100();
+  const VehicleConfig model;  // the REMUS 100
   const double r13 = measureFullRudderTurn(model, 1.3).radius_m;
   const double r20 = measureFullRudderTurn(model, 2.0).radius_m;
   INFO("radius at 1.3 m/s " << r13 << " m, at 2 m/s " << r20 << " m");

@@ -15,7 +15,7 @@ namespace auvlos::sim {
 
 /// The column names, in order.
 /// Columns are only ever appended at the end, so readers by position keep working.
-inline constexpr std::array<const char*, 44> kCsvColumns{
+inline constexpr std::array<const char*, 52> kCsvColumns{
     "t_s",         "x_m",         "y_m",          "z_m",          "phi_rad",         "theta_rad",
     "psi_rad",     "u_mps",       "v_mps",        "w_mps",        "p_radps",         "q_radps",
     "r_radps",     "delta_r_rad", "delta_s_rad",  "n_rpm",        "delta_r_cmd_rad", "delta_s_cmd_rad",
@@ -28,7 +28,10 @@ inline constexpr std::array<const char*, 44> kCsvColumns{
     "nav_u_mps",   "nav_v_mps",   "nav_q_radps",  "nav_r_radps",
     // 1 while the loop's command was at its actuator limit over the tick (the speed loop's
     // actuator is the propeller), else 0; the summary's *_saturated_s add these up.
-    "rudder_saturated", "stern_plane_saturated", "propeller_saturated"};
+    "rudder_saturated", "stern_plane_saturated", "propeller_saturated",
+    // Each tail fin's state and allocated command (torpedo per-fin convention, vehicle.hpp).
+    "delta_1_rad", "delta_2_rad", "delta_3_rad",  "delta_4_rad",
+    "delta_1_cmd_rad", "delta_2_cmd_rad", "delta_3_cmd_rad", "delta_4_cmd_rad"};
 
 /// Append `value` with 9 significant digits ("%.9g"-like, shortest of fixed/scientific).
 void appendNumber(std::string& out, double value);

@@ -1,6 +1,9 @@
 /// @file
 /// Manoeuvring figures of the plant, measured by flying it open loop (no controller, no
-/// current): the steady speed at a propeller rpm, and the steady turn at full rudder (the
+/// current) through its allocation (vehicle.hpp: any registered model, the generalised rudder,
+/// stern plane and rpm commands as the autopilot gives them; the limits are the vehicle's
+/// `rudder_limit_rad` and `rpm_limit`, the keys every model shares): the steady speed at a
+/// propeller rpm, and the steady turn at full rudder (the
 /// turning-circle trial of ship manoeuvring, ITTC 7.5-04-02-01). The simulator uses them where
 /// a vehicle figure is needed (the speed range of the scenario keys, the turning radius of
 /// turn anticipation); `auvsim --performance` prints them.
@@ -9,7 +12,7 @@
 /// 2nd ed., Wiley 2021, §13.1 (turning circle, steady turning rate and radius R = U / r).
 #pragma once
 
-#include "auvlos/sim/plant/remus100.hpp"
+#include "auvlos/sim/plant/vehicle.hpp"
 
 namespace auvlos::sim {
 
@@ -35,17 +38,17 @@ struct SteadyTurn {
 
 /// The steady straight-run speed at `rpm` (level, stern plane and rudder at 0).
 /// @throws std::runtime_error when the plant refuses a step
-SteadySpeed measureSteadySpeed(const Remus100Model& model, double rpm);
+SteadySpeed measureSteadySpeed(const VehicleConfig& vehicle, double rpm);
 
 /// The rpm whose steady straight-run speed is `speed_mps` (bisection on measureSteadySpeed,
 /// to 1e-6 m/s), at most the rpm limit.
 /// @throws std::invalid_argument when speed_mps is not in (0, the speed at the rpm limit]
-double rpmForSteadySpeed(const Remus100Model& model, double speed_mps);
+double rpmForSteadySpeed(const VehicleConfig& vehicle, double speed_mps);
 
 /// The steady turn at full (starboard) rudder from a straight run at `approach_speed_mps`,
 /// the rpm of that run held.
 /// @throws std::invalid_argument as rpmForSteadySpeed; std::runtime_error when the plant
 ///         refuses a step
-SteadyTurn measureFullRudderTurn(const Remus100Model& model, double approach_speed_mps);
+SteadyTurn measureFullRudderTurn(const VehicleConfig& vehicle, double approach_speed_mps);
 
 }  // namespace auvlos::sim
