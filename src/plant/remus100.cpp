@@ -12,6 +12,7 @@
 
 #include "../detail/checks.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 
@@ -23,7 +24,7 @@ constexpr double kHullAreaFactor = 0.7;       // S = 0.7 L d, the hull's referen
 constexpr double kHullSpanEfficiency = 0.7;   // induced drag CL² / (π 0.7 AR) [-]
 constexpr double kSurgeSwayDampingDecay = 3.0;  // D11, D22 scaled by exp(-3 U_r) [s/m]
 constexpr double kPropellerTorqueScale = 0.1;   // roll moment K_p / 10 of the reference model [-]
-constexpr int kCrossFlowStrips = 21;            // strips x_i = -L/2 + i L/20, i = 0..20
+constexpr int kCrossFlowStrips = Remus100Model::kCrossFlowStrips;  // x_i = -L/2 + i L/20
 
 // S(a): S(a) b = a × b.
 Mat3<double> skew(const Vec3<double>& a) {
@@ -32,18 +33,57 @@ Mat3<double> skew(const Vec3<double>& a) {
   return s;
 }
 
-// Coriolis–centripetal matrix of a symmetric 6×6 inertia matrix (Fossen 2021, ch. 3 and 6).
-Mat6<double> coriolisFromMass(const Mat6<double>& m, const Vec6<double>& nu) {
+// C(ν) ν of a symmetric 6×6 inertia matrix M (Fossen 2021, ch. 3 and 6): with
+// [a₁; a₂] = M ν, C(ν) = [[0, −S(a₁)], [−S(a₁), −S(a₂)]], so C(ν) ν = [ν₂ × a₁; ν₁ × a₁ + ν₂ × a₂]
+// (cross products instead of the 6×6 matrix and its product).
+Vec6<double> coriolisForce(const Mat6<double>& m, const Vec6<double>& nu) {
+  const Vec6<double> a = m * nu;
   const Vec3<double> nu1 = nu.head<3>();
   const Vec3<double> nu2 = nu.tail<3>();
-  const Vec3<double> a1 = m.topLeftCorner<3, 3>() * nu1 + m.topRightCorner<3, 3>() * nu2;
-  const Vec3<double> a2 = m.bottomLeftCorner<3, 3>() * nu1 + m.bottomRightCorner<3, 3>() * nu2;
-  Mat6<double> c;
-  c.topLeftCorner<3, 3>().setZero();
-  c.topRightCorner<3, 3>() = -skew(a1);
-  c.bottomLeftCorner<3, 3>() = -skew(a1);
-  c.bottomRightCorner<3, 3>() = -skew(a2);
+  const Vec3<double> a1 = a.head<3>();
+  const Vec3<double> a2 = a.tail<3>();
+  Vec6<double> c;
+  c.head<3>() = nu2.cross(a1);
+  c.tail<3>() = nu1.cross(a1) + nu2.cross(a2);
   return c;
+}
+
+// C_A(ν) ν of the diagonal added mass M_A = diag(A) without the Munk moment: the entries
+// C_A(4,0), (0,4), (4,2), (2,4), (5,0), (0,5), (5,1), (1,5) of the full C_A are zero (as in
+// Fossen's remus100 model); what is left of C_A(ν) ν, written out.
+Vec6<double> addedMassCoriolisForce(const Vec6<double>& added, const Vec6<double>& nu) {
+  const Vec6<double> a = added.cwiseProduct(nu);  // [a₁; a₂] = M_A ν
+  Vec6<double> c;
+  c << 0.0, -a(2) * nu(3), a(1) * nu(3),
+      a(2) * nu(1) - a(1) * nu(2) + (a(5) * nu(4) - a(4) * nu(5)),
+      a(3) * nu(5) - a(5) * nu(3), a(4) * nu(3) - a(3) * nu(4);
+  return c;
+}
+
+// Cross-flow drag sums Σ |v_i| v_i and Σ x_i |v_i| v_i over the strips, v_i = v_r + x_i r,
+// in closed form (see Remus100Model::crossflow_moments): [Y, N] before the factor −c.
+struct CrossFlowSums {
+  double y;  // Σ |v_i| v_i [m²/s²]
+  double n;  // Σ x_i |v_i| v_i [m³/s²]
+};
+
+CrossFlowSums crossFlowSums(const Remus100Model& model, double v_r, double r) {
+  // v_i is linear in x_i: the first k strips (x_i below the zero x* = −v_r / r) have the
+  // sign of −r, the rest the sign of r (all the sign of v_r when r = 0).
+  int k = 0;
+  double sign = v_r < 0.0 ? -1.0 : 1.0;
+  if (r != 0.0) {
+    sign = r < 0.0 ? -1.0 : 1.0;
+    const double q = (-v_r / r - model.crossflow_x0_m) / model.crossflow_dx_m;  // x* in strips
+    // k = #{i : x_i < x*}; a strip at x* has v_i = 0 and adds nothing on either side.
+    k = q > 0.0 ? (q < double(kCrossFlowStrips) ? int(std::ceil(q)) : kCrossFlowStrips) : 0;
+  }
+  const std::array<double, 4>& d = model.crossflow_moments[std::size_t(k)];
+  const double vv = v_r * v_r;
+  const double vr2 = 2.0 * v_r * r;
+  const double rr = r * r;
+  return CrossFlowSums{sign * (vv * d[0] + vr2 * d[1] + rr * d[2]),
+                       sign * (vv * d[1] + vr2 * d[2] + rr * d[3])};
 }
 
 // Sines and cosines of roll and pitch, shared by g(η) and T(Θ).
@@ -69,14 +109,14 @@ Mat3<double> rotZyxFromTrig(const RollPitchTrig& t, double s_psi, double c_psi) 
 }
 
 // Restoring forces g(η) (Fossen 2021, ch. 4), from the attitude only.
-Vec6<double> restoring(double weight_n, double buoyancy_n, const Vec3<double>& r_g,
-                       const Vec3<double>& r_b, const RollPitchTrig& trig) {
+// moment_arm = W r_g − B r_b [N m].
+Vec6<double> restoring(double weight_n, double buoyancy_n, const Vec3<double>& moment_arm,
+                       const RollPitchTrig& trig) {
   const double sp = trig.sp;
   const double cp = trig.cp;
   const double st = trig.st;
   const double ct = trig.ct;
   const double wb = weight_n - buoyancy_n;
-  const Vec3<double> moment_arm = weight_n * r_g - buoyancy_n * r_b;  // [x, y, z]_g W − [..]_b B
   Vec6<double> g;
   g << wb * st, -wb * ct * sp, -wb * ct * cp,
       -moment_arm.y() * ct * cp + moment_arm.z() * ct * sp,
@@ -191,6 +231,38 @@ Remus100Model makeRemus100(const Remus100Params& params) {
   model.hull_lift_slope = kPi * ar / (1.0 + std::sqrt(1.0 + 0.25 * ar * ar));
   model.hull_zero_lift_drag = p.hull_drag_coefficient * kPi * b * b / model.hull_area_m2;
   model.fin_position_x_m = -a;
+
+  // Per-evaluation constants.
+  model.restoring_moment_arm_nm = model.weight_n * p.cg_body_m - model.buoyancy_n * p.cb_body_m;
+  const double d2 = p.propeller_diameter_m * p.propeller_diameter_m;
+  const double rho_d4 = p.density_kgpm3 * d2 * d2;
+  const double rho_d5 = rho_d4 * p.propeller_diameter_m;
+  model.thrust_coeff_j0 = rho_d4 * p.kt0;
+  model.torque_coeff_j0 = rho_d5 * p.kq0;
+  model.thrust_coeff_slope = rho_d4 * (p.kt_max - p.kt0) / p.advance_ratio_max;
+  model.torque_coeff_slope = rho_d5 * (p.kq_max - p.kq0) / p.advance_ratio_max;
+  model.advance_per_speed = p.advance_speed_ratio / p.propeller_diameter_m;
+  model.fin_pressure_area = 0.5 * p.density_kgpm3 * 2.0 * p.fin_area_m2;
+  model.fin_rate_per_error = 1.0 / p.fin_time_constant_s;
+  model.propeller_rate_per_error = 1.0 / p.propeller_time_constant_s;
+
+  // Cross-flow strips and the power sums D_j of their positions for every split k.
+  model.crossflow_x0_m = -0.5 * p.length_m;
+  model.crossflow_dx_m = p.length_m / double(kCrossFlowStrips - 1);
+  model.crossflow_strip_coeff =
+      0.5 * p.density_kgpm3 * p.diameter_m * p.crossflow_drag_coefficient * model.crossflow_dx_m;
+  for (std::size_t k = 0; k < model.crossflow_moments.size(); ++k) {
+    std::array<double, 4>& d = model.crossflow_moments[k];
+    d = {0.0, 0.0, 0.0, 0.0};
+    for (int i = 0; i < kCrossFlowStrips; ++i) {
+      const double x = model.crossflow_x0_m + double(i) * model.crossflow_dx_m;
+      const double s = std::size_t(i) < k ? -1.0 : 1.0;
+      d[0] += s;
+      d[1] += s * x;
+      d[2] += s * x * x;
+      d[3] += s * x * x * x;
+    }
+  }
   return model;
 }
 
@@ -247,29 +319,18 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
 
   // Eq. 4: propeller thrust and torque (Allen, Vorus & Prestero 2000).
   const double n_rps = n_rpm / 60.0;
-  const double d2 = p.propeller_diameter_m * p.propeller_diameter_m;
-  const double d4 = d2 * d2;
-  const double d5 = d4 * p.propeller_diameter_m;
   const double n_abs_n = std::abs(n_rps) * n_rps;
-  double thrust_n = p.density_kgpm3 * d4 * p.kt0 * n_abs_n;
-  double torque_nm = p.density_kgpm3 * d5 * p.kq0 * n_abs_n;
+  double thrust_n = model.thrust_coeff_j0 * n_abs_n;
+  double torque_nm = model.torque_coeff_j0 * n_abs_n;
   if (n_rps > 0.0) {
-    const double advance = p.advance_speed_ratio * speed / p.propeller_diameter_m * std::abs(n_rps);
-    thrust_n += p.density_kgpm3 * d4 * (p.kt_max - p.kt0) / p.advance_ratio_max * advance;
-    torque_nm += p.density_kgpm3 * d5 * (p.kq_max - p.kq0) / p.advance_ratio_max * advance;
+    const double advance = model.advance_per_speed * speed * n_rps;  // J n² = (V_a / D_p) n
+    thrust_n += model.thrust_coeff_slope * advance;
+    torque_nm += model.torque_coeff_slope * advance;
   }
 
-  // Eq. 5: Coriolis, no Munk moment in the added-mass part.
-  Mat6<double> c_added = coriolisFromMass(model.mass_added, nu_r);
-  c_added(4, 0) = 0.0;
-  c_added(0, 4) = 0.0;
-  c_added(4, 2) = 0.0;
-  c_added(2, 4) = 0.0;
-  c_added(5, 0) = 0.0;
-  c_added(0, 5) = 0.0;
-  c_added(5, 1) = 0.0;
-  c_added(1, 5) = 0.0;
-  const Mat6<double> coriolis = coriolisFromMass(model.mass_rigid_body, nu_r) + c_added;
+  // Eq. 5: Coriolis C(ν_r) ν_r, no Munk moment in the added-mass part.
+  const Vec6<double> coriolis_force = coriolisForce(model.mass_rigid_body, nu_r) +
+                                      addedMassCoriolisForce(model.mass_added.diagonal(), nu_r);
 
   // Eq. 6: linear damping, surge and sway fading with speed.
   Vec6<double> damping = model.linear_damping;
@@ -289,28 +350,18 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   const double ca = speed_xz > 0.0 ? u_r / speed_xz : std::cos(alpha);
   const double sa = speed_xz > 0.0 ? w_r / speed_xz : std::sin(alpha);
 
-  // Eq. 8: cross-flow drag by strip theory.
-  const double strip_dx = p.length_m / double(kCrossFlowStrips - 1);
-  const double strip_coeff =
-      0.5 * p.density_kgpm3 * p.diameter_m * p.crossflow_drag_coefficient * strip_dx;
-  double crossflow_y = 0.0;
-  double crossflow_n = 0.0;
-  for (int i = 0; i < kCrossFlowStrips; ++i) {
-    const double x_i = -0.5 * p.length_m + double(i) * strip_dx;
-    const double v_i = v_r + x_i * nu(5);
-    const double u_cf = std::abs(v_i) * v_i;
-    crossflow_y -= strip_coeff * u_cf;
-    crossflow_n -= strip_coeff * x_i * u_cf;
-  }
+  // Eq. 8: cross-flow drag by strip theory (its strip sums in closed form).
+  const CrossFlowSums strips = crossFlowSums(model, v_r, nu(5));
+  const double crossflow_y = -model.crossflow_strip_coeff * strips.y;
+  const double crossflow_n = -model.crossflow_strip_coeff * strips.n;
 
   // Eq. 9: restoring forces.
   const RollPitchTrig trig = rollPitchTrig(phi, theta);
-  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n, p.cg_body_m, p.cb_body_m, trig);
+  const Vec6<double> g = restoring(model.weight_n, model.buoyancy_n, model.restoring_moment_arm_nm, trig);
 
   // Eq. 10: fin forces.
-  const double fin_area = 2.0 * p.fin_area_m2;
-  const double q_h = 0.5 * p.density_kgpm3 * (u_r * u_r + v_r * v_r) * fin_area;
-  const double q_v = 0.5 * p.density_kgpm3 * (u_r * u_r + w_r * w_r) * fin_area;
+  const double q_h = model.fin_pressure_area * (u_r * u_r + v_r * v_r);
+  const double q_v = model.fin_pressure_area * (u_r * u_r + w_r * w_r);
   const double x_rudder = -q_h * p.rudder_lift_slope * delta_r * delta_r;
   const double x_stern = -q_v * p.stern_plane_lift_slope * delta_s * delta_s;
   const double y_rudder = -q_h * p.rudder_lift_slope * delta_r;
@@ -323,17 +374,16 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
       -model.fin_position_x_m * z_stern, model.fin_position_x_m * y_rudder + crossflow_n;
 
   // Eq. 12: acceleration.
-  const Vec6<double> forces =
-      tau - coriolis * nu_r - (damping.asDiagonal() * nu_r) - g;
+  const Vec6<double> forces = tau - coriolis_force - damping.cwiseProduct(nu_r) - g;
   PlantStateRate rate;
   rate.nu = a_c + model.mass_inverse * forces;
 
   // Eq. 13: actuator lags (commands clipped as the states are).
   rate.rudder_rad =
-      (clipSymmetric(command.rudder_rad, p.rudder_limit_rad) - delta_r) / p.fin_time_constant_s;
-  rate.stern_plane_rad = (clipSymmetric(command.stern_plane_rad, p.stern_plane_limit_rad) - delta_s) /
-                         p.fin_time_constant_s;
-  rate.rpm = (clipSymmetric(command.rpm, p.rpm_limit) - n_rpm) / p.propeller_time_constant_s;
+      (clipSymmetric(command.rudder_rad, p.rudder_limit_rad) - delta_r) * model.fin_rate_per_error;
+  rate.stern_plane_rad = (clipSymmetric(command.stern_plane_rad, p.stern_plane_limit_rad) - delta_s) *
+                         model.fin_rate_per_error;
+  rate.rpm = (clipSymmetric(command.rpm, p.rpm_limit) - n_rpm) * model.propeller_rate_per_error;
 
   // Kinematics η̇ = J(η) ν (Fossen 2021, ch. 2).
   const double sp = trig.sp;
@@ -341,10 +391,11 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   const double ct = trig.ct;
   const Mat3<double> ned_R_body = rotZyxFromTrig(trig, std::sin(psi), std::cos(psi));
   rate.eta.head<3>() = ned_R_body * nu.head<3>();
-  const double tt = trig.st / ct;
+  const double inv_ct = 1.0 / ct;
+  const double tt = trig.st * inv_ct;
   rate.eta(3) = nu(3) + sp * tt * nu(4) + cp * tt * nu(5);
   rate.eta(4) = cp * nu(4) - sp * nu(5);
-  rate.eta(5) = (sp * nu(4) + cp * nu(5)) / ct;
+  rate.eta(5) = (sp * nu(4) + cp * nu(5)) * inv_ct;
   return rate;
 }
 

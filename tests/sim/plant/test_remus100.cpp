@@ -288,3 +288,47 @@ TEST_CASE("a CG offset forward makes a nose-down pitch moment at rest", "[plant]
   const auto rate = stateDerivative(model, cruising(0.0, 0.0), ActuatorCommand{}, Current{});
   CHECK(rate.nu(4) < 0.0);
 }
+
+TEST_CASE("the cross-flow drag equals the strip sum wherever the cross-flow changes sign",
+          "[plant][remus100]") {
+  // The drag is linear in the cross-flow coefficient, so M (ν̇ − ν̇ without it) is the drag
+  // [0, Y, 0, 0, 0, N]. Strip theory (Fossen's remus100 model): 21 strips x_i = −L/2 + i L/20,
+  // each −½ ρ d C_d Δx |v_i| v_i with v_i = v + x_i r (and times x_i for the yaw moment).
+  Remus100Params p;
+  const Remus100Model model = makeRemus100(p);
+  p.crossflow_drag_coefficient = 0.0;
+  const Remus100Model without = makeRemus100(p);
+  const double len = model.params.length_m;
+  const double dx = len / 20.0;
+  const double coeff = 0.5 * model.params.density_kgpm3 * model.params.diameter_m *
+                       model.params.crossflow_drag_coefficient * dx;
+  int checked = 0;
+  for (const double r : {0.3, -0.3, 0.0, 1e-9}) {
+    for (int k = -2; k <= 42; ++k) {  // the zero of v_i at every strip and halfway between
+      const double x_zero = -0.5 * len + 0.5 * double(k) * dx;
+      const double v = r != 0.0 ? -x_zero * r : 0.01 * double(k - 20);
+      PlantState s = cruising(1.0, 0.0);
+      s.nu(1) = v;
+      s.nu(5) = r;
+      double y = 0.0;
+      double n = 0.0;
+      for (int i = 0; i <= 20; ++i) {
+        const double x = -0.5 * len + double(i) * dx;
+        const double v_i = v + x * r;
+        y -= coeff * std::abs(v_i) * v_i;
+        n -= coeff * x * std::abs(v_i) * v_i;
+      }
+      const auto with_rate = stateDerivative(model, s, ActuatorCommand{}, Current{});
+      const auto without_rate = stateDerivative(without, s, ActuatorCommand{}, Current{});
+      const auvlos::Vec6<double> drag = model.mass * (with_rate.nu - without_rate.nu);
+      INFO("r " << r << " v " << v);
+      const double scale = 1e-9 * (std::abs(y) + std::abs(n)) + 1e-12;
+      CHECK_THAT(drag(1), WithinAbs(y, scale));
+      CHECK_THAT(drag(5), WithinAbs(n, scale));
+      CHECK_THAT(drag(0), WithinAbs(0.0, scale));
+      CHECK_THAT(drag(3), WithinAbs(0.0, scale));
+      ++checked;
+    }
+  }
+  CHECK(checked == 4 * 45);
+}

@@ -20,6 +20,8 @@
 /// ψ is not wrapped by the plant (it is continuous through ±π).
 #pragma once
 
+#include <array>
+
 #include <Eigen/Core>
 
 #include "auvlos/sim/plant/current.hpp"
@@ -83,6 +85,29 @@ struct Remus100Model {
   double hull_lift_slope{0.0};                  ///< CL_α = π AR / (1 + √(1 + (AR/2)²)) [1/rad]
   double hull_zero_lift_drag{0.0};              ///< CD_0 = C_d π b² / S [-]
   double fin_position_x_m{0.0};                 ///< x_r = x_s = −L/2 [m]
+
+  // Per-evaluation constants folded once (same physics; see stateDerivative()).
+  Vec3<double> restoring_moment_arm_nm{Vec3<double>::Zero()};  ///< W r_g − B r_b [N m]
+  double thrust_coeff_j0{0.0};    ///< ρ D⁴ KT0: thrust / (|n| n) at J = 0 [N s²]
+  double torque_coeff_j0{0.0};    ///< ρ D⁵ KQ0: torque / (|n| n) at J = 0 [N m s²]
+  double thrust_coeff_slope{0.0};  ///< ρ D⁴ (KT_max − KT0) / J_max [N s²]
+  double torque_coeff_slope{0.0};  ///< ρ D⁵ (KQ_max − KQ0) / J_max [N m s²]
+  double advance_per_speed{0.0};  ///< (V_a / U) / D_p: J = this · U / |n| [1/m]
+  double fin_pressure_area{0.0};  ///< ½ ρ · 2 A_fin: fin-pair force / (speed² · CL δ) [kg/m]
+  double fin_rate_per_error{0.0};        ///< 1 / T_δ [1/s]
+  double propeller_rate_per_error{0.0};  ///< 1 / T_n [1/s]
+
+  /// Strip theory of the cross-flow drag: kCrossFlowStrips strips at
+  /// x_i = crossflow_x0_m + i · crossflow_dx_m (i = 0..20, −L/2 to L/2), each of force
+  /// −crossflow_strip_coeff |v_i| v_i with v_i = v_r + x_i r. With the sign change of v_i
+  /// after the first k strips, the sums over the strips are, in closed form,
+  /// Y = −c s (v_r² D₀ + 2 v_r r D₁ + r² D₂) and N = −c s (v_r² D₁ + 2 v_r r D₂ + r² D₃),
+  /// s = sign(r) (s = sign(v_r), k = 0 when r = 0), D_j = Σ_{i≥k} x_iʲ − Σ_{i<k} x_iʲ: crossflow_moments[k][j].
+  static constexpr int kCrossFlowStrips = 21;
+  double crossflow_x0_m{0.0};        ///< x_0 = −L/2 [m]
+  double crossflow_dx_m{0.0};        ///< strip width Δx = L / 20 [m]
+  double crossflow_strip_coeff{0.0};  ///< c = ½ ρ d C_d,cf Δx [kg/m²]
+  std::array<std::array<double, 4>, kCrossFlowStrips + 1> crossflow_moments{};  ///< D_j [mʲ]
 };
 
 /// Derive the model from the parameters (Fossen 2021 §3.3, §6.4 and [2]): spheroid mass
