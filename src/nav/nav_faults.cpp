@@ -34,10 +34,15 @@ bool NavFaultInjector::faultActive(double t_s) const {
 NavState<double> NavFaultInjector::sample(double t_s, const NavState<double>& truth) {
   NavState<double> s = truth;
   // Noise is drawn every tick, faulted or not, so a fault does not shift the noise sequence.
-  const Vec3<double> noise(unit_(rng_), unit_(rng_), unit_(rng_));
-  const double heading_noise = unit_(rng_);
-  s.pos_ned += config_.noise_pos_m * noise;
-  s.heading_rad += config_.noise_heading_rad * heading_noise;
+  // Without noise nothing is drawn (the draws would be multiplied by zero); with either
+  // deviation non-zero all four are drawn, so each channel's sequence does not depend on
+  // whether the other one is zero.
+  if (config_.noise_pos_m != 0.0 || config_.noise_heading_rad != 0.0) {
+    const Vec3<double> noise(unit_(rng_), unit_(rng_), unit_(rng_));
+    const double heading_noise = unit_(rng_);
+    s.pos_ned += config_.noise_pos_m * noise;
+    s.heading_rad += config_.noise_heading_rad * heading_noise;
+  }
   bool dropped = false;
   for (std::size_t i = 0; i < config_.faults.size(); ++i) {
     const NavFault& f = config_.faults[i];

@@ -64,6 +64,9 @@ Current CurrentModel::sample(double dt_s) noexcept {
   if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
     return current();
   }
+  if (params_.speed_stddev_mps == 0.0 && params_.direction_stddev_rad == 0.0) {
+    return current();  // constant current: the deviations stay zero, nothing to draw
+  }
   const double phi = std::exp(-dt_s / params_.time_constant_s);
   const double n_speed = standardNormal();
   const double n_direction = standardNormal();

@@ -104,6 +104,37 @@ TEST_CASE("navigation noise is reproducible for a seed and has its standard devi
   CHECK_THAT(std::sqrt(heading_sq / n), WithinRel(0.01, 0.03));
 }
 
+TEST_CASE("without noise the truth is delivered as it is, and one channel's noise does not depend on the other's",
+          "[nav]") {
+  NavFaultInjector quiet(NavigationConfig{}, 3);
+  NavigationConfig both;
+  both.noise_pos_m = 0.5;
+  both.noise_heading_rad = 0.01;
+  NavigationConfig position_only = both;
+  position_only.noise_heading_rad = 0.0;
+  NavigationConfig heading_only = both;
+  heading_only.noise_pos_m = 0.0;
+  NavFaultInjector a(both, 3);
+  NavFaultInjector b(position_only, 3);
+  NavFaultInjector c(heading_only, 3);
+  for (int k = 0; k < 1000; ++k) {
+    const double t = 0.02 * k;
+    const NavState<double> truth = truthAt(t);
+    const auto q = quiet.sample(t, truth);
+    REQUIRE(q.pos_ned == truth.pos_ned);
+    REQUIRE(q.heading_rad == truth.heading_rad);
+    const auto sa = a.sample(t, truth);
+    const auto sb = b.sample(t, truth);
+    const auto sc = c.sample(t, truth);
+    // The same draws in the same order whichever deviation is zero.
+    REQUIRE(sb.pos_ned == sa.pos_ned);
+    REQUIRE(sb.heading_rad == truth.heading_rad);
+    REQUIRE(sc.heading_rad == sa.heading_rad);
+    REQUIRE(sc.pos_ned == truth.pos_ned);
+    REQUIRE(sa.pos_ned != truth.pos_ned);
+  }
+}
+
 TEST_CASE("each navigation fault is reported and flown through without a non-finite command", "[nav]") {
   struct Case {
     const char* fault;
