@@ -62,6 +62,7 @@ class AngleReferenceModel {
       return Status::kInvalidParameter;
     }
     params_ = p;
+    step_ = StepConstants{};  // the sub-steps depend on ω: recomputed at the next update
     out_.rate_radps = saturate(out_.rate_radps, params_.rate_limit_radps);
     return Status::kOk;
   }
@@ -97,22 +98,21 @@ class AngleReferenceModel {
     if (!placed_) {
       reset(command_rad, T(0));
     }
-    using std::ceil;
-    const T substeps_real = ceil(dt_s * params_.natural_frequency_radps / kMaxStepFraction);
-    const int substeps = substeps_real < T(kMaxSubsteps) ? (substeps_real < T(1) ? 1 : static_cast<int>(substeps_real))
-                                                         : kMaxSubsteps;
-    const T h = dt_s / static_cast<T>(substeps);
+    if (!(dt_s == step_.dt_s)) {
+      step_ = stepConstants(dt_s);  // a new step size (a controller's dt rarely changes)
+    }
+    const T h = step_.substep_s;
     const T rate_start = out_.rate_radps;
     T angle = out_.angle_rad;
     T rate = out_.rate_radps;
-    for (int i = 0; i < substeps; ++i) {
+    for (int i = 0; i < step_.substeps; ++i) {
       const T accel = referenceAccel(ssa(command_rad - angle), rate);
       rate = saturate(rate + h * accel, params_.rate_limit_radps);
       angle = ssa(angle + h * rate);
     }
     out_.angle_rad = angle;
     out_.rate_radps = rate;
-    out_.accel_radps2 = (rate - rate_start) / dt_s;
+    out_.accel_radps2 = (rate - rate_start) * step_.inverse_dt_1ps;
     out_.status = Status::kOk;
     return out_;
   }
@@ -128,6 +128,26 @@ class AngleReferenceModel {
   }
 
  private:
+  /// What an update's step size dt fixes: the sub-steps and the divisions by dt.
+  struct StepConstants {
+    T dt_s{T(0)};              ///< the step these are for (0: none yet) [s]
+    int substeps{1};           ///< sub-steps of at most kMaxStepFraction/ω, 1..kMaxSubsteps [-]
+    T substep_s{T(0)};         ///< dt / substeps [s]
+    T inverse_dt_1ps{T(0)};    ///< 1 / dt [1/s]
+  };
+
+  StepConstants stepConstants(T dt_s) const noexcept {
+    using std::ceil;
+    const T substeps_real = ceil(dt_s * params_.natural_frequency_radps / kMaxStepFraction);
+    StepConstants k;
+    k.dt_s = dt_s;
+    k.substeps = substeps_real < T(kMaxSubsteps) ? (substeps_real < T(1) ? 1 : static_cast<int>(substeps_real))
+                                                 : kMaxSubsteps;
+    k.substep_s = dt_s / static_cast<T>(k.substeps);
+    k.inverse_dt_1ps = T(1) / dt_s;
+    return k;
+  }
+
   static bool isPositive(T x) noexcept { return isFinite(x) && x > T(0); }
   AngleReference<T> held(Status s) const noexcept {
     AngleReference<T> o = out_;
@@ -136,6 +156,7 @@ class AngleReferenceModel {
   }
 
   Params params_{};             ///< validated parameters
+  StepConstants step_{};        ///< constants of the last step size
   AngleReference<T> out_{};     ///< current reference [rad, rad/s, rad/s²]
   bool placed_{false};          ///< true once the reference has a starting state
 };

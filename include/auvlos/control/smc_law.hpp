@@ -70,25 +70,50 @@ bool gainsAreValid(const NomotoSmcGains<T>& g) noexcept {
          (g.shape == BoundaryLayer::kSat || g.shape == BoundaryLayer::kTanh);
 }
 
-/// Unsaturated SMC command u = (T v̇_r + v_r − d − K_d s − K_σ sw(s/φ)) / K [rad].
-/// @param virtual_accel_radps2 v̇_r; @param virtual_rate_radps v_r; @param sliding_radps s;
-/// @param disturbance_radps known rate disturbance d of the model (T ẋ + x = K u + d) [rad/s]
-/// @note Fossen 2021, eq. (16.480) with the disturbance feed-forward added
-template <class T>
-T nomotoSmcCommand(const NomotoSmcGains<T>& g, T virtual_accel_radps2, T virtual_rate_radps, T sliding_radps,
-                   T disturbance_radps) noexcept {
-  const T robust = g.damping_gain * sliding_radps +
-                   g.switching_gain_radps * switching(sliding_radps, g.boundary_layer_radps, g.shape);
-  return (g.model_time_constant_s * virtual_accel_radps2 + virtual_rate_radps - disturbance_radps - robust) /
-         g.model_gain_1ps;
-}
-
 /// Magnitude of ∂u/∂(∫e) of `nomotoSmcCommand` inside the boundary layer [1/s]:
 /// λ² (1 + K_d + K_σ/φ) / K. (u falls as the integral grows.)
 template <class T>
 constexpr T nomotoSmcIntegralSensitivity(const NomotoSmcGains<T>& g) noexcept {
   return g.lambda_radps * g.lambda_radps *
          (T(1) + g.damping_gain + g.switching_gain_radps / g.boundary_layer_radps) / g.model_gain_1ps;
+}
+
+/// The divisions of the SMC law, done once when the gains are set (a controller's update
+/// then only multiplies).
+template <class T>
+struct NomotoSmcConstants {
+  T inverse_model_gain_s{T(1)};          ///< 1 / K [s]
+  T inverse_boundary_layer_s{T(10)};     ///< 1 / φ [s/rad]
+  T integral_sensitivity_1ps{T(0)};      ///< nomotoSmcIntegralSensitivity(g) [1/s]
+};
+
+/// The constants of gains `g` (valid: K, φ > 0).
+template <class T>
+constexpr NomotoSmcConstants<T> nomotoSmcConstants(const NomotoSmcGains<T>& g) noexcept {
+  return NomotoSmcConstants<T>{T(1) / g.model_gain_1ps, T(1) / g.boundary_layer_radps,
+                               nomotoSmcIntegralSensitivity(g)};
+}
+
+/// Unsaturated SMC command u = (T v̇_r + v_r − d − K_d s − K_σ sw(s/φ)) / K [rad], with the
+/// divisions of `g` precomputed in `k` (= nomotoSmcConstants(g)).
+/// @param virtual_accel_radps2 v̇_r; @param virtual_rate_radps v_r; @param sliding_radps s;
+/// @param disturbance_radps known rate disturbance d of the model (T ẋ + x = K u + d) [rad/s]
+/// @note Fossen 2021, eq. (16.480) with the disturbance feed-forward added
+template <class T>
+T nomotoSmcCommand(const NomotoSmcGains<T>& g, const NomotoSmcConstants<T>& k, T virtual_accel_radps2,
+                   T virtual_rate_radps, T sliding_radps, T disturbance_radps) noexcept {
+  const T robust = g.damping_gain * sliding_radps +
+                   g.switching_gain_radps * boundaryLayerShape(sliding_radps * k.inverse_boundary_layer_s, g.shape);
+  return (g.model_time_constant_s * virtual_accel_radps2 + virtual_rate_radps - disturbance_radps - robust) *
+         k.inverse_model_gain_s;
+}
+
+/// The same command from the gains alone (computes their constants first).
+template <class T>
+T nomotoSmcCommand(const NomotoSmcGains<T>& g, T virtual_accel_radps2, T virtual_rate_radps, T sliding_radps,
+                   T disturbance_radps) noexcept {
+  return nomotoSmcCommand(g, nomotoSmcConstants(g), virtual_accel_radps2, virtual_rate_radps, sliding_radps,
+                          disturbance_radps);
 }
 
 }  // namespace auvlos

@@ -33,15 +33,20 @@ enum class BoundaryLayer : unsigned char {
   kTanh,  ///< tanh(s / phi): smooth everywhere
 };
 
+/// The boundary layer's shape at x = s / phi: sat(x) or tanh(x), in [-1, 1].
+template <class T>
+T boundaryLayerShape(T x, BoundaryLayer shape) noexcept {
+  using std::tanh;
+  return shape == BoundaryLayer::kTanh ? tanh(x) : sat(x);
+}
+
 /// Continuous approximation of sign(s) with boundary-layer thickness phi > 0.
 /// @param s sliding variable [its own unit]
 /// @param phi boundary-layer thickness, same unit as s, > 0
 /// @return a value in [-1, 1]
 template <class T>
 T switching(T s, T phi, BoundaryLayer shape) noexcept {
-  using std::tanh;
-  const T x = s / phi;
-  return shape == BoundaryLayer::kTanh ? tanh(x) : sat(x);
+  return boundaryLayerShape(s / phi, shape);
 }
 
 }  // namespace auvlos

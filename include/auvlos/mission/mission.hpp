@@ -284,15 +284,14 @@ class Mission {
   /// @return kOk when last_ holds this tick's output, else why nothing advanced (the sample's
   ///         navigation check is then in held_check_)
   Status advance(const NavState<T>& nav, T dt_s) noexcept {
-    held_check_ = last_.navigation;
+    // held_check_ is written on the held paths only (a tick that advances does not need it).
     if (!configured_ || source_ == PathSourceKind::kNone) {
+      held_check_ = last_.navigation;
       return Status::kNotInitialized;
     }
-    if (!isFinite(dt_s)) {
-      return Status::kNonFiniteInput;
-    }
-    if (!(dt_s > T(0))) {
-      return Status::kInvalidParameter;
+    if (!isFinite(dt_s) || !(dt_s > T(0))) {
+      held_check_ = last_.navigation;
+      return isFinite(dt_s) ? Status::kInvalidParameter : Status::kNonFiniteInput;
     }
     const T elapsed_s = dt_s + held_s_;  // since the last tick that advanced
     const NavCheck<T> check = nav_.update(nav, elapsed_s);

@@ -35,7 +35,8 @@ class IntegralSmcLoop {
   IntegralSmcLoop() noexcept = default;
   /// Gains, limit and reference known to be valid (a controller's defaults): stored, not checked.
   IntegralSmcLoop(const NomotoSmcGains<T>& gains, T command_limit_rad, const ReferenceParams& reference) noexcept
-      : gains_(gains), limit_rad_(command_limit_rad), reference_(reference) {}
+      : gains_(gains), constants_(nomotoSmcConstants(gains)), limit_rad_(command_limit_rad),
+        integral_limit_rad_s_(integralLimit(constants_, command_limit_rad)), reference_(reference) {}
 
   /// Validate gains, limit and reference together; apply all or nothing.
   [[nodiscard]] Status setParams(const NomotoSmcGains<T>& gains, T command_limit_rad,
@@ -48,7 +49,9 @@ class IntegralSmcLoop {
       return s;
     }
     gains_ = gains;
+    constants_ = nomotoSmcConstants(gains);
     limit_rad_ = command_limit_rad;
+    integral_limit_rad_s_ = integralLimit(constants_, command_limit_rad);
     return Status::kOk;
   }
 
@@ -72,11 +75,10 @@ class IntegralSmcLoop {
     const T s = slidingVariable(e, e_dot, integral_rad_s_, lambda);
     const T v_r = virtualReferenceRate(ref.rate_radps, e, integral_rad_s_, lambda);
     const T v_r_dot = virtualReferenceAccel(ref.accel_radps2, e, e_dot, lambda);
-    const T u_raw = nomotoSmcCommand(gains_, v_r_dot, v_r, s, disturbance_radps);
+    const T u_raw = nomotoSmcCommand(gains_, constants_, v_r_dot, v_r, s, disturbance_radps);
 
-    const T sensitivity = nomotoSmcIntegralSensitivity(gains_);
-    integral_rad_s_ = integrateWithAntiWindup(integral_rad_s_, e, dt_s, u_raw, limit_rad_, -sensitivity,
-                                              limit_rad_ / sensitivity);
+    integral_rad_s_ = integrateWithAntiWindup(integral_rad_s_, e, dt_s, u_raw, limit_rad_,
+                                              -constants_.integral_sensitivity_1ps, integral_limit_rad_s_);
 
     // Written in place: last_ is what a later bad input holds, and building a local copy
     // first costs a zero-fill and a copy per tick on firmware.
@@ -106,6 +108,11 @@ class IntegralSmcLoop {
   [[nodiscard]] T errorIntegral() const noexcept { return integral_rad_s_; }
 
  private:
+  /// Bound on |∫e|: the integral alone saturates the command there [rad s].
+  static T integralLimit(const NomotoSmcConstants<T>& k, T command_limit_rad) noexcept {
+    return command_limit_rad / k.integral_sensitivity_1ps;
+  }
+
   IntegralSmcStep<T> held(Status s) const noexcept {
     IntegralSmcStep<T> o = last_;
     o.status = s;
@@ -113,7 +120,9 @@ class IntegralSmcLoop {
   }
 
   NomotoSmcGains<T> gains_{};            ///< validated SMC gains
+  NomotoSmcConstants<T> constants_{nomotoSmcConstants(gains_)};  ///< gains_' divisions, done once
   T limit_rad_{T(0.2618)};               ///< actuator limit [rad]
+  T integral_limit_rad_s_{integralLimit(constants_, limit_rad_)};  ///< bound on |∫e| [rad s]
   AngleReferenceModel<T> reference_{};   ///< command filter
   T integral_rad_s_{T(0)};               ///< ∫e [rad s]
   IntegralSmcStep<T> last_{};            ///< last valid step (held on bad input)
