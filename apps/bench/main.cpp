@@ -11,11 +11,21 @@
 ///
 /// Every timed loop reports `allocs_per_tick`: global operator new calls inside the loop
 /// divided by its iterations (alloc_counter.cpp counts them).
+///
+/// Floors: `Floor/LOS/*` times the libm work a LOS update cannot avoid (two atan2 and one
+/// sqrt), `Floor/Tick/*` that of the full tick (those, and the sine and cosine of heading and
+/// pitch that the navigation check's dead reckoning needs), as a dependent loop (each call
+/// waits for the last one's result), so it is a lower bound. `LOS/*` and `FullTick/*` measure
+/// their floor in the same process (CPU time, best of three loops) and report `x_floor`:
+/// their own CPU time per update divided by it.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -56,6 +66,78 @@ class AllocWindow {
  private:
   std::uint64_t start_;  // allocation count when the window opened [-]
 };
+
+// --- floors: the libm work an update cannot avoid ----------------------------------------------
+
+enum class Floor : std::uint8_t { kLos, kTick };
+
+/// One floor evaluation: the libm calls of `kind`, its argument taken from the last result so
+/// consecutive calls cannot overlap. Arguments stay in the range a flight gives (errors of a
+/// few metres over a 15 m look-ahead, angles below a radian).
+template <class T, Floor kind>
+T floorStep(T a) noexcept {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const T heading = atan2(a, T(15));            // horizontal LOS angle
+  const T pitch = atan2(heading + a, T(15));    // vertical LOS angle
+  T next = sqrt(T(4) + heading * heading + pitch * pitch);  // the track error
+  if constexpr (kind == Floor::kTick) {
+    const T cp = cos(pitch + T(1e-3) * next);  // dead reckoning: cos/sin of pitch and heading
+    const T sp = sin(pitch + T(1e-3) * next);
+    const T ch = cos(heading + T(1e-3) * cp);
+    const T sh = sin(heading + T(1e-3) * sp);
+    next += T(1e-3) * (cp * ch + sp * sh);
+  }
+  return next;
+}
+
+double threadCpuSeconds() noexcept {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// CPU time of one floor evaluation [ns]: best of three dependent loops of 20,000 calls.
+template <class T, Floor kind>
+double floorNs() {
+  constexpr int kCalls = 20000;
+  double best = 1e30;
+  for (int round = 0; round < 3; ++round) {
+    T a = T(2);
+    const double start = threadCpuSeconds();
+    for (int i = 0; i < kCalls; ++i) {
+      a = floorStep<T, kind>(a);
+    }
+    benchmark::DoNotOptimize(a);
+    best = std::min(best, (threadCpuSeconds() - start) * 1e9 / static_cast<double>(kCalls));
+  }
+  return best;
+}
+
+/// Reports `floor_ns` and `x_floor` (the loop's CPU time per iteration over the floor's).
+template <class T, Floor kind>
+void reportFloorRatio(benchmark::State& state, double loop_cpu_s) {
+  const double floor_ns = floorNs<T, kind>();
+  const double per_iteration_ns =
+      loop_cpu_s * 1e9 / static_cast<double>(state.iterations() > 0 ? state.iterations() : 1);
+  state.counters["floor_ns"] = benchmark::Counter(floor_ns);
+  state.counters["x_floor"] = benchmark::Counter(per_iteration_ns / floor_ns);
+}
+
+template <class T, Floor kind>
+void BM_Floor(benchmark::State& state) {
+  T a = T(2);
+  for (auto _ : state) {
+    a = floorStep<T, kind>(a);
+    benchmark::DoNotOptimize(a);
+  }
+}
+BENCHMARK_TEMPLATE(BM_Floor, float, Floor::kLos)->Name("Floor/LOS/float");
+BENCHMARK_TEMPLATE(BM_Floor, double, Floor::kLos)->Name("Floor/LOS/double");
+BENCHMARK_TEMPLATE(BM_Floor, float, Floor::kTick)->Name("Floor/Tick/float");
+BENCHMARK_TEMPLATE(BM_Floor, double, Floor::kTick)->Name("Floor/Tick/double");
 
 template <class T>
 auvlos::WaypointPath<T, kMaxWaypoints> threeWpPath() {
@@ -185,6 +267,7 @@ void BM_LosUpdate(benchmark::State& state) {
   const auto& navs = flightNav<T>();
   std::size_t i = 0;
   const AllocWindow window;
+  const double cpu_start = threadCpuSeconds();
   for (auto _ : state) {
     benchmark::DoNotOptimize(los.update(navs[i].pos_ned, T(kDt_s)));
     if (++i == navs.size()) {
@@ -192,7 +275,9 @@ void BM_LosUpdate(benchmark::State& state) {
       los.reset();
     }
   }
+  const double cpu_s = threadCpuSeconds() - cpu_start;
   window.report(state);
+  reportFloorRatio<T, Floor::kLos>(state, cpu_s);
 }
 BENCHMARK_TEMPLATE(BM_LosUpdate, float, auvlos::LosLaw::kPlain)->Name("LOS/float");
 BENCHMARK_TEMPLATE(BM_LosUpdate, double, auvlos::LosLaw::kPlain)->Name("LOS/double");
@@ -308,6 +393,7 @@ void BM_FullTick(benchmark::State& state) {
   const auto& navs = flightNav<T>();
   std::size_t i = 0;
   const AllocWindow window;
+  const double cpu_start = threadCpuSeconds();
   for (auto _ : state) {
     benchmark::DoNotOptimize(follower.update(navs[i], T(kDt_s)));
     if (++i == navs.size()) {
@@ -315,7 +401,9 @@ void BM_FullTick(benchmark::State& state) {
       follower.reset();
     }
   }
+  const double cpu_s = threadCpuSeconds() - cpu_start;
   window.report(state);
+  reportFloorRatio<T, Floor::kTick>(state, cpu_s);
 }
 BENCHMARK_TEMPLATE(BM_FullTick, float)->Name("FullTick/float");
 BENCHMARK_TEMPLATE(BM_FullTick, double)->Name("FullTick/double");
