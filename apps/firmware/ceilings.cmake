@@ -11,23 +11,27 @@
 # 2351 / 2660 and worst 2784 / 3265 instructions, painted stack 728 / 1120 B. The phased
 # divergence monitor then took M7's largest frame (Mission::setParams) to 1904 B and its
 # painted stack to 1192 B.
+# Lowered (about 4 % above) after the tick's divisions moved to setParams: M4 / M7 .text
+# 30872 / 33684 B, tick mean 2351 / 2684 and worst 2831 / 3338 instructions, painted stack
+# 688 / 1200 B. The largest frames grew with the precomputed constants that setParams copies
+# (1104 / 2064 B): those ceilings are unchanged.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 33400)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 32100)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 80)
 set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1130)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 800)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 3060)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2590)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 720)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2950)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2450)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 35700)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 35000)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2100)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1310)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3600)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2930)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1250)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3480)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2800)
