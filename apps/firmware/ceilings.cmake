@@ -16,23 +16,28 @@
 # 30872 / 33684 B, tick mean 2351 / 2684 and worst 2831 / 3338 instructions, painted stack
 # 688 / 1200 B. The largest frames grew with the precomputed constants that setParams copies
 # (1104 / 2064 B): those ceilings are unchanged.
+# Both together (turn anticipation and the precomputed constants) measured M4 / M7: .text
+# 31200 / 33620 B, tick mean 2357 / 2702 and worst 2864 / 3371 instructions, painted stack
+# 776 / 1304 B; ceilings set about 4 % above. The largest frame, Mission::setParams (set-up
+# time, not the tick: it holds a candidate copy of every stage's parameters and constants,
+# now with the wheel-over and SMC constants), is 1128 / 2112 B: raised to 1180 / 2200 B.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 33400)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 32450)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 80)
-set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1130)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 890)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 3060)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2590)
+set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1180)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 810)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2980)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2450)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 35700)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 34950)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
-set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2100)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1450)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3600)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2930)
+set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2200)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1360)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3510)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2810)
