@@ -311,15 +311,10 @@ py::dict campaignSummaryDict(const sim::CampaignSummary& s) {
     statuses[py::str(name)] = n;
   }
   d["statuses"] = statuses;
-  d["time_s"] = statsDict(s.time_s);
-  d["cross_track_rms_m"] = statsDict(s.cross_track_rms_m);
-  d["cross_track_max_m"] = statsDict(s.cross_track_max_m);
-  d["final_position_error_m"] = statsDict(s.final_position_error_m);
   d["waypoints_passed"] = s.waypoints_passed;
-  d["worst_miss_m"] = statsDict(s.worst_miss_m);
-  d["rudder_saturated_s"] = statsDict(s.rudder_saturated_s);
-  d["stern_plane_saturated_s"] = statsDict(s.stern_plane_saturated_s);
-  d["propeller_saturated_s"] = statsDict(s.propeller_saturated_s);
+  for (const sim::SummaryMetric& m : sim::kSummaryMetrics) {
+    d[m.name] = statsDict(s.*m.stats);
+  }
   return d;
 }
 

@@ -17,6 +17,7 @@
 #include <sched.h>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include "../log/json_out.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
@@ -448,36 +449,21 @@ MetricStats metricStats(std::vector<double> values) {
 CampaignSummary summarise(const std::vector<KpiRow>& rows) {
   CampaignSummary s;
   s.runs = rows.size();
-  std::vector<double> time;
-  std::vector<double> rms;
-  std::vector<double> max;
-  std::vector<double> final_error;
-  std::vector<double> miss;
-  std::array<std::vector<double>, 3> saturated;  // rudder, stern plane, propeller [s]
+  std::array<std::vector<double>, kSummaryMetrics.size()> values;
   for (const KpiRow& r : rows) {
-    saturated[0].push_back(r.rudder_saturated_s);
-    saturated[1].push_back(r.stern_plane_saturated_s);
-    saturated[2].push_back(r.propeller_saturated_s);
-    s.waypoints_passed += static_cast<std::size_t>(r.waypoints_passed);
-    miss.push_back(r.worst_miss_m);
     s.reached += r.reached ? 1 : 0;
     ++s.statuses[r.status];
-    if (r.reached) {
-      time.push_back(r.time_s);
+    s.waypoints_passed += static_cast<std::size_t>(r.waypoints_passed);
+    for (std::size_t k = 0; k < kSummaryMetrics.size(); ++k) {
+      if (r.reached || !kSummaryMetrics[k].completed_runs_only) {
+        values[k].push_back(r.*kSummaryMetrics[k].row);
+      }
     }
-    rms.push_back(r.cross_track_rms_m);
-    max.push_back(r.cross_track_max_m);
-    final_error.push_back(r.final_position_error_m);
   }
   s.success_rate = s.runs == 0 ? 0.0 : static_cast<double>(s.reached) / static_cast<double>(s.runs);
-  s.time_s = metricStats(time);
-  s.cross_track_rms_m = metricStats(rms);
-  s.cross_track_max_m = metricStats(max);
-  s.final_position_error_m = metricStats(final_error);
-  s.worst_miss_m = metricStats(miss);
-  s.rudder_saturated_s = metricStats(saturated[0]);
-  s.stern_plane_saturated_s = metricStats(saturated[1]);
-  s.propeller_saturated_s = metricStats(saturated[2]);
+  for (std::size_t k = 0; k < kSummaryMetrics.size(); ++k) {
+    s.*kSummaryMetrics[k].stats = metricStats(std::move(values[k]));
+  }
   return s;
 }
 
@@ -506,15 +492,10 @@ std::string toJson(const CampaignSummary& s, const std::string& scenario_name, c
   j["reached"] = s.reached;
   j["success_rate"] = jsonNumber(s.success_rate);
   j["statuses"] = statuses;
-  j["time_s"] = stats(s.time_s);
-  j["cross_track_rms_m"] = stats(s.cross_track_rms_m);
-  j["cross_track_max_m"] = stats(s.cross_track_max_m);
-  j["final_position_error_m"] = stats(s.final_position_error_m);
   j["waypoints_passed"] = s.waypoints_passed;
-  j["worst_miss_m"] = stats(s.worst_miss_m);
-  j["rudder_saturated_s"] = stats(s.rudder_saturated_s);
-  j["stern_plane_saturated_s"] = stats(s.stern_plane_saturated_s);
-  j["propeller_saturated_s"] = stats(s.propeller_saturated_s);
+  for (const SummaryMetric& m : kSummaryMetrics) {
+    j[m.name] = stats(s.*m.stats);
+  }
   return jsonText(j);
 }
 

@@ -200,6 +200,16 @@ TEST_CASE("the summary of a small KPI table matches hand-computed figures", "[ca
   CHECK(s.final_position_error_m.count == 5);
   CHECK_THAT(s.final_position_error_m.p50, WithinAbs(0.7, 1e-12));
   CHECK_THAT(s.final_position_error_m.mean, WithinAbs(121.8 / 5.0, 1e-12));
+  // The saturation times are over all runs, completed or not.
+  CHECK(s.rudder_saturated_s.count == 5);
+  CHECK(s.propeller_saturated_s.count == 5);
+  // summary.json holds every statistic of the list under its name, with its count.
+  const std::string json = sim::toJson(s, "small", sim::CampaignConfig{});
+  for (const sim::SummaryMetric& m : sim::kSummaryMetrics) {
+    INFO(m.name);
+    CHECK(json.find(std::string("\"") + m.name + "\": {\n    \"count\": " + std::to_string((s.*m.stats).count)) !=
+          std::string::npos);
+  }
 }
 
 TEST_CASE("the KPI CSV reads back to the same table", "[campaign]") {

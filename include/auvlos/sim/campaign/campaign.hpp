@@ -16,6 +16,7 @@
 /// from a SplitMix64 stream started at its run seed (uniform doubles from the top 53 bits).
 #pragma once
 
+#include <array>
 #include <csignal>
 #include <cstddef>
 #include <cstdint>
@@ -185,6 +186,26 @@ struct CampaignSummary {
   MetricStats stern_plane_saturated_s{};         ///< each run's stern-plane saturation time [s]
   MetricStats propeller_saturated_s{};           ///< each run's propeller (speed loop) saturation time [s]
 };
+
+/// One statistic of the campaign summary: its name (as in kpi.csv and summary.json), the KPI
+/// row's figure it summarises, and where the summary keeps it. summarise(), the summary's
+/// JSON and the Python module all walk this one list, in this order.
+struct SummaryMetric {
+  const char* name;
+  double KpiRow::*row;
+  MetricStats CampaignSummary::*stats;
+  bool completed_runs_only;  ///< over the runs that reached only (the mission time)
+};
+inline constexpr std::array<SummaryMetric, 8> kSummaryMetrics{{
+    {"time_s", &KpiRow::time_s, &CampaignSummary::time_s, true},
+    {"cross_track_rms_m", &KpiRow::cross_track_rms_m, &CampaignSummary::cross_track_rms_m, false},
+    {"cross_track_max_m", &KpiRow::cross_track_max_m, &CampaignSummary::cross_track_max_m, false},
+    {"final_position_error_m", &KpiRow::final_position_error_m, &CampaignSummary::final_position_error_m, false},
+    {"worst_miss_m", &KpiRow::worst_miss_m, &CampaignSummary::worst_miss_m, false},
+    {"rudder_saturated_s", &KpiRow::rudder_saturated_s, &CampaignSummary::rudder_saturated_s, false},
+    {"stern_plane_saturated_s", &KpiRow::stern_plane_saturated_s, &CampaignSummary::stern_plane_saturated_s, false},
+    {"propeller_saturated_s", &KpiRow::propeller_saturated_s, &CampaignSummary::propeller_saturated_s, false},
+}};
 
 CampaignSummary summarise(const std::vector<KpiRow>& rows);
 /// The summary as JSON (fixed key order, 9 significant digits, null for no value).
