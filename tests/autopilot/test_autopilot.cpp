@@ -98,6 +98,32 @@ TEMPLATE_TEST_CASE("autopilot holds its last command on bad input", "[autopilot]
   CHECK(ap.update(ref, cruising<T>(), T(0.02)).status == Status::kNonFiniteInput);
 }
 
+TEMPLATE_TEST_CASE("finite input with extreme accepted gains never lets a non-finite command out",
+                   "[autopilot][bad-input]", float, double) {
+  using T = TestType;
+  // Every gain below is finite and passes its range check, yet the speed loop's sum
+  // a u_d + k_p (u_d - u) is inf + (-inf) = NaN for u_d = 2, u = 4 m/s: the autopilot must hold
+  // its last command and say so (first found by fuzz_guidance_tick).
+  const T big = std::numeric_limits<T>::max();
+  auvlos::AutopilotParams<T> p;
+  p.speed.feedforward_slope_rpm_per_mps = big;
+  p.speed.kp_rpm_per_mps = big;
+  auvlos::Autopilot<T> ap = configured<T>(p);
+  auvlos::AttitudeReference<T> ref;
+  ref.speed_mps = T(2);
+  auvlos::NavState<T> nav = cruising<T>();
+  nav.surge_mps = T(2);  // no speed error: a u_d alone is inf, saturated to the limit
+  const auvlos::ActuatorCommand<T> good = ap.update(ref, nav, T(0.02));
+  REQUIRE(good.status == Status::kOk);
+  REQUIRE(std::isfinite(good.rpm));
+  nav.surge_mps = T(4);
+  const auvlos::ActuatorCommand<T> held = ap.update(ref, nav, T(0.02));
+  CHECK(held.status == Status::kNonFiniteInput);
+  CHECK(held.rpm == good.rpm);
+  CHECK(held.rudder_rad == good.rudder_rad);
+  CHECK(held.stern_plane_rad == good.stern_plane_rad);
+}
+
 TEST_CASE("a rejected parameter set leaves the autopilot unchanged", "[autopilot][params]") {
   auvlos::AutopilotParams<double> p;
   auvlos::Autopilot<double> a = configured<double>(p);

@@ -3,10 +3,13 @@
 //
 // Input (decoded with FuzzInput, see fuzz_input.hpp): byte 0 picks the scalar (even: float,
 // odd: double); then one parameter set and one path; then operations until the input ends:
-//   op % 8 in {0,1,2}: one tick with a decoded navigation sample and dt
-//   op % 8 == 3:       n ticks (n = next byte) flying the reduced vehicle, default dt
-//   op % 8 == 4:       setParams(decoded)      op % 8 == 5: setPath(decoded)
-//   op % 8 == 6:       reset()                 op % 8 == 7: one tick, vehicle state, decoded dt
+//   op % 10 in {0,1,2}: one tick with a decoded navigation sample and dt
+//   op % 10 == 3:       n ticks (n = next byte) flying the reduced vehicle, default dt
+//   op % 10 == 4:       setParams(decoded)      op % 10 == 5: setPath(decoded)
+//   op % 10 == 6:       reset()                 op % 10 == 7: one tick, vehicle state, decoded dt
+//   op % 10 == 8:       setLine(decoded)        op % 10 == 9: setOrbit(decoded)
+// A parameter set is every field of MissionParams: guidance (all four switching rules and the
+// turn radius), controllers, navigation check, line and orbit fields.
 // The defaults of a navigation sample are the state of a reduced vehicle
 // (tests/autopilot/kinematic_vehicle.hpp) driven by the commands, so that inputs made mostly
 // of default selectors fly the path, switch legs and finish.
@@ -64,7 +67,7 @@ auvlos::MissionParams<T> decodeParams(FuzzInput& in) {
   decodeAxis(in, g.horizontal);
   decodeAxis(in, g.vertical);
   g.max_pitch_rad = in.scalar(g.max_pitch_rad);
-  g.switch_rule = in.enumValue(g.switch_rule, 3);
+  g.switch_rule = in.enumValue(g.switch_rule, 4);
   g.switch_radius_m = in.scalar(g.switch_radius_m);
   g.default_speed_mps = in.scalar(g.default_speed_mps);
   g.divergence.max_track_error_m = in.scalar(g.divergence.max_track_error_m);
@@ -119,6 +122,22 @@ auvlos::MissionParams<T> decodeParams(FuzzInput& in) {
   u.kp_rpm_per_mps = in.scalar(u.kp_rpm_per_mps);
   u.ki_rpm_per_m = in.scalar(u.ki_rpm_per_m);
   u.rpm_limit = in.scalar(u.rpm_limit);
+
+  g.turn_radius_m = in.scalar(g.turn_radius_m);
+  auvlos::NavMonitorParams<T>& n = p.navigation;
+  n.max_speed_mps = in.scalar(n.max_speed_mps);
+  n.jump_margin_m = in.scalar(n.jump_margin_m);
+  n.still_tolerance_m = in.scalar(n.still_tolerance_m);
+  n.min_moving_speed_mps = in.scalar(n.min_moving_speed_mps);
+  n.stale_time_s = in.scalar(n.stale_time_s);
+  n.confirm_samples = static_cast<std::uint16_t>(in.integer(n.confirm_samples, 1));
+  p.line.approach_angle_rad = in.scalar(p.line.approach_angle_rad);
+  p.line.gain_per_m = in.scalar(p.line.gain_per_m);
+  p.line.vertical.lookahead_m = in.scalar(p.line.vertical.lookahead_m);
+  p.line.vertical.max_pitch_rad = in.scalar(p.line.vertical.max_pitch_rad);
+  p.orbit.gain = in.scalar(p.orbit.gain);
+  p.orbit.vertical.lookahead_m = in.scalar(p.orbit.vertical.lookahead_m);
+  p.orbit.vertical.max_pitch_rad = in.scalar(p.orbit.vertical.max_pitch_rad);
   return p;
 }
 
@@ -199,11 +218,18 @@ class TickFuzzer {
     setParams(decodeParams<T>(in_));
     setPath(decodePath<T>(in_));
     while (!in_.empty() && ticks_ < kMaxTicks) {
-      const std::uint8_t op = in_.byte() % 8U;
+      const std::uint8_t op = in_.byte() % 10U;
       switch (op) {
         case 0:
         case 1:
-        case 2: tick(decodeNav(), in_.scalar(kDefaultDt<T>)); break;
+        case 2: {
+          // Named locals: the order in which a call's arguments are evaluated is unspecified,
+          // and the sample's bytes come before dt's.
+          const auvlos::NavState<T> nav = decodeNav();
+          const T dt_s = in_.scalar(kDefaultDt<T>);
+          tick(nav, dt_s);
+          break;
+        }
         case 3:
           for (int n = in_.byte(); n > 0 && ticks_ < kMaxTicks; --n) {
             tick(vehicle_.nav, kDefaultDt<T>);
@@ -215,7 +241,9 @@ class TickFuzzer {
           follower_.reset();
           shadow_.reset();
           break;
-        default: tick(vehicle_.nav, in_.scalar(kDefaultDt<T>)); break;
+        case 7: tick(vehicle_.nav, in_.scalar(kDefaultDt<T>)); break;
+        case 8: setLine(); break;
+        default: setOrbit(); break;
       }
     }
   }
@@ -241,6 +269,7 @@ class TickFuzzer {
     nav.pitch_rad = in_.scalar(nav.pitch_rad);
     nav.heading_rad = in_.scalar(nav.heading_rad);
     nav.surge_mps = in_.scalar(nav.surge_mps);
+    nav.sway_mps = in_.scalar(nav.sway_mps);
     nav.pitch_rate_radps = in_.scalar(nav.pitch_rate_radps);
     nav.yaw_rate_radps = in_.scalar(nav.yaw_rate_radps);
     return nav;
@@ -265,6 +294,46 @@ class TickFuzzer {
       vehicle_.nav = auvlos::NavState<T>{};
       vehicle_.nav.pos_ned = path.position(0);
       vehicle_.nav.surge_mps = T(1.3);
+    }
+  }
+
+  /// A straight-line field mission: origin (default 0, 0, 10), course (0.3 rad), length (200 m).
+  void setLine() {
+    const T x = in_.scalar(T(0));
+    const T y = in_.scalar(T(0));
+    const T z = in_.scalar(T(10));
+    const T course = in_.scalar(T(0.3));
+    const T length = in_.scalar(T(200));
+    const auvlos::Replan replan = in_.enumValue(auvlos::Replan::kKeepControl, 2);
+    const auvlos::Vec3<T> origin(x, y, z);
+    const auvlos::Status s = follower_.setLine(origin, course, length, replan);
+    AUVLOS_FUZZ_CHECK(namedStatus(s));
+    if (s == auvlos::Status::kOk) {
+      AUVLOS_FUZZ_CHECK(shadow_.setLine(origin, course, length, replan) == auvlos::Status::kOk);
+      AUVLOS_FUZZ_CHECK(follower_.source() == auvlos::PathSourceKind::kLineField);
+    }
+  }
+
+  /// An orbit field mission: centre (default 50, 0, 10), radius (30 m), direction (a byte:
+  /// 0 clockwise, 1..127 by parity, others passed through as an out-of-range value), length.
+  void setOrbit() {
+    const T x = in_.scalar(T(50));
+    const T y = in_.scalar(T(0));
+    const T z = in_.scalar(T(10));
+    const T radius = in_.scalar(T(30));
+    const std::uint8_t d = in_.byte();
+    const auto direction = d == 0 || (d < 128 && d % 2 == 1)
+                               ? auvlos::OrbitDirection::kClockwise
+                               : (d < 128 ? auvlos::OrbitDirection::kCounterClockwise
+                                          : static_cast<auvlos::OrbitDirection>(static_cast<std::int8_t>(d)));
+    const T length = in_.scalar(T(300));
+    const auvlos::Replan replan = in_.enumValue(auvlos::Replan::kKeepControl, 2);
+    const auvlos::Vec3<T> centre(x, y, z);
+    const auvlos::Status s = follower_.setOrbit(centre, radius, direction, length, replan);
+    AUVLOS_FUZZ_CHECK(namedStatus(s));
+    if (s == auvlos::Status::kOk) {
+      AUVLOS_FUZZ_CHECK(shadow_.setOrbit(centre, radius, direction, length, replan) == auvlos::Status::kOk);
+      AUVLOS_FUZZ_CHECK(follower_.source() == auvlos::PathSourceKind::kOrbitField);
     }
   }
 
@@ -301,13 +370,24 @@ class TickFuzzer {
     AUVLOS_FUZZ_CHECK(abs(out.command.rudder_rad) <= rudder_limit);
     AUVLOS_FUZZ_CHECK(abs(out.command.stern_plane_rad) <= c.pitch.stern_plane_limit_rad);
     AUVLOS_FUZZ_CHECK(abs(out.command.rpm) <= c.speed.rpm_limit);
-    AUVLOS_FUZZ_CHECK(abs(out.guidance.pitch_rad) <= accepted_.guidance.max_pitch_rad);
-    const T pitch_cmd_limit = c.vertical == auvlos::VerticalControl::kDepth ? c.depth.max_pitch_rad
-                                                                           : accepted_.guidance.max_pitch_rad;
+    // The pitch limit of the path source that flew this tick.
+    const auvlos::PathSourceKind source = follower_.source();
+    const T guidance_pitch_limit = source == auvlos::PathSourceKind::kLineField ? accepted_.line.vertical.max_pitch_rad
+                                   : source == auvlos::PathSourceKind::kOrbitField
+                                       ? accepted_.orbit.vertical.max_pitch_rad
+                                       : accepted_.guidance.max_pitch_rad;
+    AUVLOS_FUZZ_CHECK(abs(out.guidance.pitch_rad) <= guidance_pitch_limit);
+    const T pitch_cmd_limit =
+        c.vertical == auvlos::VerticalControl::kDepth ? c.depth.max_pitch_rad : guidance_pitch_limit;
     AUVLOS_FUZZ_CHECK(abs(out.command.pitch_cmd_rad) <= pitch_cmd_limit);
     AUVLOS_FUZZ_CHECK(abs(out.guidance.heading_rad) <= auvlos::kPi<T>);
     AUVLOS_FUZZ_CHECK(out.guidance.lyapunov >= T(0));
-    AUVLOS_FUZZ_CHECK(out.guidance.segment + 1 < follower_.guidance().path().size());
+    AUVLOS_FUZZ_CHECK(out.source == source);
+    if (source == auvlos::PathSourceKind::kWaypoints) {
+      AUVLOS_FUZZ_CHECK(out.guidance.segment + 1 < follower_.guidance().path().size());
+    } else {
+      AUVLOS_FUZZ_CHECK(out.guidance.segment == 0 && out.guidance.along_track_m >= T(0));
+    }
     AUVLOS_FUZZ_CHECK(out.status == (out.guidance.finished ? auvlos::Status::kFinished : auvlos::Status::kOk));
   }
 

@@ -56,7 +56,10 @@ PARAM_FIELDS = (
     "vertical depth.look_ahead depth.max_pitch depth.ki "
     "pitch.K pitch.T pitch.restoring pitch.lambda pitch.Kd pitch.Ksigma pitch.phi pitch.shape "
     "pitch.limit pitch.ref.omega pitch.ref.zeta pitch.ref.rate pitch.ref.accel "
-    "speed.a speed.b speed.kp speed.ki speed.rpm_limit"
+    "speed.a speed.b speed.kp speed.ki speed.rpm_limit "
+    "turn_radius_m nav.max_speed nav.jump_margin nav.still_tolerance nav.min_moving_speed "
+    "nav.stale_time nav.confirm_samples line.approach_angle line.gain line.v.lookahead "
+    "line.v.max_pitch orbit.gain orbit.v.lookahead orbit.v.max_pitch"
 ).split()
 
 
@@ -89,11 +92,21 @@ def fly(n):
 
 
 def tick(dt=DEFAULT, nav=None):
-    """One tick, nav = list of 9 encoded values (x y z roll pitch heading surge q r) or None."""
+    """One tick, nav = list of 10 encoded values (x y z roll pitch heading surge sway q r) or None."""
     if nav is None:
         return bytes([0, 0]) + dt
-    nav = list(nav) + [DEFAULT] * (9 - len(nav))
+    nav = list(nav) + [DEFAULT] * (10 - len(nav))
     return bytes([0, 1]) + b"".join(nav) + dt
+
+
+def line(origin=(DEFAULT,) * 3, course=DEFAULT, length=DEFAULT, replan=DEFAULT):
+    """Op 8: setLine(origin, course, length, replan), each an encoded value."""
+    return bytes([8]) + b"".join(origin) + course + length + replan
+
+
+def orbit(centre=(DEFAULT,) * 3, radius=DEFAULT, direction=b"\x00", length=DEFAULT, replan=DEFAULT):
+    """Op 9: setOrbit(centre, radius, direction byte, length, replan)."""
+    return bytes([9]) + b"".join(centre) + radius + direction + length + replan
 
 
 def guidance_seeds():
@@ -122,7 +135,7 @@ def guidance_seeds():
         + path([(0, 0, 5, 1.0), (40, 0, 8, 2.0), (40, 40, 8), (0, 40, 20, 0.5)]) + fly(1100),
         "double_bad_nav_and_dt": d + params() + path() + fly(20)
         + tick(nav=[special("nan")]) + tick(dt=num(0)) + tick(dt=num(-1)) + tick(dt=special("inf"))
-        + tick(nav=[DEFAULT] * 8 + [special("-inf")]) + tick(dt=special("denorm")) + fly(20),
+        + tick(nav=[DEFAULT] * 9 + [special("-inf")]) + tick(dt=special("denorm")) + fly(20),
         "float_bad_params_midflight": f + params() + path() + fly(30)
         + b"".join(bytes([4]) + p + fly(10) for p in bad_params),
         "double_bad_paths_midflight": d + params() + path() + fly(30)
@@ -133,6 +146,26 @@ def guidance_seeds():
         "float_extremes": f + params(lookahead_h_m=special("1e30"), default_speed_mps=special("max"))
         + path([(special("-1e30"), 0, 0), (special("1e30"), 0, 0)])
         + tick(nav=[special("max"), special("lowest")]) + tick(dt=special("1e30")) + fly(10),
+        "float_wheel_over_turns": f + params(switch_rule=enum(3), turn_radius_m=num(15))
+        + path([(0, 0, 5), (60, 0, 5), (60, 60, 8), (0, 60, 8), (0, 120, 5)]) + fly(1500),
+        "double_wheel_over_bad_radius": d + params() + path() + fly(20)
+        + bytes([4]) + params(switch_rule=enum(3), turn_radius_m=num(0)) + fly(5)
+        + bytes([4]) + params(switch_rule=enum(3), turn_radius_m=special("nan")) + fly(5)
+        + bytes([4]) + params(switch_rule=enum(3), turn_radius_m=special("inf")) + fly(300),
+        "double_line_then_orbit": d + params() + path() + fly(30)
+        + line(course=num(1.0), length=num(150)) + fly(400)
+        + orbit(radius=num(25), direction=b"\x02", replan=enum(1)) + fly(600)
+        + line(length=special("nan")) + orbit(radius=num(-1)) + orbit(direction=b"\xc8")
+        + bytes([5]) + path() + fly(50),
+        "float_fields_hostile": f + params(**{"line.gain": num(40), "orbit.gain": special("1e30"),
+                                              "line.v.max_pitch": num(1.5)})
+        + path() + line(origin=(special("1e30"), DEFAULT, DEFAULT)) + fly(20)
+        + orbit(centre=(special("max"), DEFAULT, DEFAULT), radius=special("denorm")) + fly(20)
+        + tick(nav=[DEFAULT] * 7 + [special("nan")]) + fly(20),
+        "double_nav_monitor_params": d + params(**{"nav.max_speed": num(0.5), "nav.stale_time": num(0.2),
+                                                   "nav.confirm_samples": bytes([64, 2, 0])})
+        + path() + fly(40) + tick(nav=[num(500)]) + fly(30)
+        + bytes([4]) + params(**{"nav.confirm_samples": bytes([64, 0, 0])}) + fly(5),
         "double_reset_and_reparam": d + params() + path() + fly(300) + bytes([6]) + fly(50)
         + bytes([4]) + params(lookahead_h_m=num(3), max_pitch_rad=num(0.1)) + fly(100)
         + bytes([7]) + num(0.05) + fly(10),

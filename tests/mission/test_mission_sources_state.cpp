@@ -272,3 +272,31 @@ TEMPLATE_TEST_CASE("field and path setters refuse bad input and change nothing",
   CHECK(m.update(nav, nan).status == Status::kNonFiniteInput);
   CHECK(m.update(nav, T(0.05)).status == Status::kOk);
 }
+
+TEMPLATE_TEST_CASE("a field error too large to square is held, never output as infinity", "[mission][field][bad-input]",
+                   float, double) {
+  using T = TestType;
+  // V_e = 1/2 e^2 overflows once |e| > sqrt(2 max) ~ 1.8e19 m (float) or 1.3e154 m (double):
+  // a line 1e30 m (float) / 1e160 m (double) away is finite to set but not to fly.
+  const T far = std::is_same_v<T, float> ? T(1e30) : T(1e160);
+  TestMission<T> m;
+  REQUIRE(m.setParams({}) == Status::kOk);
+  REQUIRE(m.setLine(auvlos::Vec3<T>(0, 0, 10), T(0), T(400)) == Status::kOk);
+  auvlos::NavState<T> nav;
+  nav.pos_ned = auvlos::Vec3<T>(0, 5, 10);
+  nav.surge_mps = T(1.3);
+  const auvlos::MissionOutput<T> flying = m.update(nav, T(0.1));
+  REQUIRE(flying.status == Status::kOk);
+
+  for (const auvlos::Vec3<T>& origin : {auvlos::Vec3<T>(0, far, 10), auvlos::Vec3<T>(0, 0, -far)}) {
+    REQUIRE(m.setLine(origin, T(0), T(400), auvlos::Replan::kKeepControl) == Status::kOk);
+    const auvlos::MissionOutput<T> out = m.update(nav, T(0.1));
+    CHECK(out.status == Status::kNonFiniteInput);
+    CHECK(std::isfinite(out.guidance.lyapunov));
+    CHECK(std::isfinite(out.guidance.cross_track_m));
+    CHECK(sameCommand(out.command, flying.command));  // the vehicle keeps its last command
+    CHECK(m.fieldDistanceFlown() == T(0));              // nothing advanced on the new line
+  }
+  REQUIRE(m.setLine(auvlos::Vec3<T>(0, 0, 10), T(0), T(400), auvlos::Replan::kKeepControl) == Status::kOk);
+  CHECK(m.update(nav, T(0.1)).status == Status::kOk);  // flies again on a line it can square
+}

@@ -29,6 +29,7 @@
 #include "auvlos/field/orbit_field.hpp"
 #include "auvlos/field/path_field_common.hpp"
 #include "auvlos/guidance/los_guidance.hpp"
+#include "auvlos/guidance/monitor.hpp"
 #include "auvlos/math/finite.hpp"
 #include "auvlos/math/saturation.hpp"
 #include "auvlos/nav/nav_monitor.hpp"
@@ -337,7 +338,14 @@ class Mission {
     if (f.status != Status::kOk) {
       return f.status;
     }
-    flown_m_ += has_position_ ? (nav.pos_ned - last_position_).norm() : T(0);
+    const T flown_m = flown_m_ + (has_position_ ? (nav.pos_ned - last_position_).norm() : T(0));
+    // Finite errors can still square past the scalar's range (float: |e| > 1.8e19 m): hold,
+    // as LOS guidance does, rather than output an infinite V_e or distance flown.
+    const T lyapunov = lyapunovValue(f.cross_track_m, f.depth_error_m);
+    if (!allFinite(flown_m, lyapunov)) {
+      return Status::kNonFiniteInput;
+    }
+    flown_m_ = flown_m;
     last_position_ = nav.pos_ned;
     has_position_ = true;
     const bool finished = flown_m_ >= field_length_m_;
@@ -351,7 +359,7 @@ class Mission {
     g.cross_track_m = f.cross_track_m;
     g.vertical_track_m = f.depth_error_m;
     g.along_track_fraction = flown_m_ / field_length_m_;
-    g.lyapunov = T(0.5) * (f.cross_track_m * f.cross_track_m + f.depth_error_m * f.depth_error_m);
+    g.lyapunov = lyapunov;
     g.switched = finished && !g.finished;
     g.finished = finished;
     g.status = finished ? Status::kFinished : Status::kOk;
