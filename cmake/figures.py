@@ -68,12 +68,17 @@ def firmware_table(fw):
     return "\n".join([
         "| figure | M4F float | M7 double | ceiling M4 / M7 | goal (M4) |",
         "|---|---|---|---|---|",
-        row("core `.text` (`arm-none-eabi-size -B` of `gnc_core.cpp.obj`: the whole `Mission`, LQR design and "
-            "depth hold included)", "core_text_bytes", " B", "≤ 16 KiB"),
-        f"| core `.data` / `.bss` | {m4['core_data_bytes']} / {m4['core_bss_bytes']} | "
-        f"{m7['core_data_bytes']} / {m7['core_bss_bytes']} | 0 / 0 | |",
+        row("core `.text` of the images' `Mission` (`arm-none-eabi-size -B` of `gnc_core.cpp.obj`: feature set "
+            "`GncFeatures`, SMC heading over waypoints; no LQR design, depth hold or vector fields)",
+            "min_core_text_bytes", " B", "≤ 16 KiB"),
+        row("core `.text` of the full `Mission` (`gnc_core_full.cpp.obj`: every feature, LQR design and depth hold "
+            "included, what the C API links)", "core_text_bytes", " B"),
+        f"| core `.data` / `.bss` (both cores) | {m4['core_data_bytes'] + m4['min_core_data_bytes']} / "
+        f"{m4['core_bss_bytes'] + m4['min_core_bss_bytes']} | {m7['core_data_bytes'] + m7['min_core_data_bytes']} / "
+        f"{m7['core_bss_bytes'] + m7['min_core_bss_bytes']} | 0 / 0 | |",
         row("`-fstack-usage`: frame of `Mission::update` (callees excluded)", "stack_static_tick_frame_bytes", " B"),
-        row("`-fstack-usage`: largest frame in the core (`Mission::setParams`)", "stack_static_max_frame_bytes", " B"),
+        row("`-fstack-usage`: largest frame in the images' core (`LosGuidance::update`)", "stack_static_max_frame_bytes",
+            " B"),
         row("painted stack high-water of one tick, libm included", "tick_stack_painted_bytes", " B", "≤ 1 KiB"),
         row("instructions per tick, worst row (a row that switches legs)", "tick_instructions_max", "", "≤ 2000"),
         row("instructions per tick, mean of rows", "tick_instructions_mean"),
@@ -95,8 +100,11 @@ def firmware_summary(fw):
         f"mean {verdict(mean_ok, 'met', 'not met')}, worst row (a leg switch) {verdict(max_ok, 'met', 'not')} |",
         f"| stack of one tick (painted high-water, libm included) | {m4['tick_stack_painted_bytes']} B | "
         f"{m7['tick_stack_painted_bytes']} B | ≤ 1 KiB: {verdict(m4['tick_stack_painted_bytes'] <= 1024, 'met', 'not met')} |",
-        f"| core `.text` (the whole `Mission`, LQR design and depth hold included) | {m4['core_text_bytes']} B | "
-        f"{m7['core_text_bytes']} B | ≤ 16 KiB: {verdict(m4['core_text_bytes'] <= 16384, 'met', 'not met')} |",
+        f"| core `.text` of the images' `Mission` (the demo's features: SMC heading over waypoints, no LQR design) | "
+        f"{m4['min_core_text_bytes']} B | {m7['min_core_text_bytes']} B | ≤ 16 KiB: "
+        f"{verdict(m4['min_core_text_bytes'] <= 16384, 'met', 'not met')} |",
+        f"| core `.text` of the full `Mission` (every feature, LQR design and depth hold included) | "
+        f"{m4['core_text_bytes']} B | {m7['core_text_bytes']} B | |",
         f"| core `.data` / `.bss` | {m4['core_data_bytes']} / {m4['core_bss_bytes']} | "
         f"{m7['core_data_bytes']} / {m7['core_bss_bytes']} | |",
     ])

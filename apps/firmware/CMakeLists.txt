@@ -46,11 +46,15 @@ function(auvlos_fw_image name)
                       -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map)
 endfunction()
 
-# The core alone, for its size and -fstack-usage figures.
-add_library(fw_core_${fw} OBJECT common/gnc_core.cpp)
-target_link_libraries(fw_core_${fw} PRIVATE auvlos::core)
-auvlos_fw_compile(fw_core_${fw})
-target_compile_options(fw_core_${fw} PRIVATE -fstack-usage)
+# The core alone, for its size and -fstack-usage figures: the full Mission (every feature, what
+# the C API links) and the images' Mission (GncFeatures: what the demo flies, no LQR design;
+# its frames are the stack figures).
+foreach(core IN ITEMS core core_full)
+  add_library(fw_${core}_${fw} OBJECT common/gnc_${core}.cpp)
+  target_link_libraries(fw_${core}_${fw} PRIVATE auvlos::core)
+  auvlos_fw_compile(fw_${core}_${fw})
+  target_compile_options(fw_${core}_${fw} PRIVATE -fstack-usage)
+endforeach()
 
 # Every core header compiles for this target with the warning set and -Werror: one translation
 # unit that includes them all (that each one also compiles on its own is the host build's
@@ -82,7 +86,7 @@ target_link_libraries(fw_example_c_${fw} PRIVATE auvlos::c)
 set_target_properties(fw_example_c_${fw} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
 target_link_options(fw_heap_canary_${fw} PRIVATE --specs=nosys.specs)
-add_custom_target(fw_${fw} ALL DEPENDS fw_core_${fw} fw_header_check_${fw})
+add_custom_target(fw_${fw} ALL DEPENDS fw_core_${fw} fw_core_full_${fw} fw_header_check_${fw})
 
 # The host table program: the one of a host build when AUVLOS_FW_HOST_TABLE names it (cmake/check.sh
 # passes the release tree's), else built here with the host compiler by a small sub-build, so
@@ -121,6 +125,16 @@ endforeach()
 add_test(NAME "${p}symbol check names malloc in the heap canary"
          COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_FILE:fw_heap_canary_${fw}>
                  -DEXPECT=malloc -P ${fw_dir}/cmake/check_symbols.cmake)
+# The images' core leaves out what the demo does not fly: no LQR heading law, DARE solver,
+# depth hold or vector field is compiled into it. The full core, which has them all, shows
+# that the check finds them.
+set(fw_left_out "LqrHeading;solveDare;designLqrHeading;DepthHold;LineField;OrbitField")
+add_test(NAME "${p}the images' core links no LQR, DARE, depth-hold or field code"
+         COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_OBJECTS:fw_core_${fw}>
+                 "-DABSENT=${fw_left_out}" -P ${fw_dir}/cmake/check_symbols.cmake)
+add_test(NAME "${p}the left-out check finds the LQR and DARE code in the full core"
+         COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_OBJECTS:fw_core_full_${fw}>
+                 "-DABSENT=${fw_left_out}" -DEXPECT=solveDare -P ${fw_dir}/cmake/check_symbols.cmake)
 add_test(NAME "${p}a fault ends the QEMU run with failure"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_fault_canary_${fw}>
                  -P ${fw_dir}/cmake/run_qemu.cmake)
@@ -140,7 +154,8 @@ add_test(NAME "${p}target table matches the host table"
          COMMAND ${fw_host_exe} --scalar ${AUVLOS_FW_SCALAR} --compare ${fw_table_out})
 add_test(NAME "${p}figures stay within the committed ceilings"
          COMMAND ${CMAKE_COMMAND} -DTARGET=${fw} -DFIGURES=${fw_table_out}
-                 -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_${fw}>
+                 -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_full_${fw}>
+                 -DMIN_CORE_OBJECT=$<TARGET_OBJECTS:fw_core_${fw}>
                  -DCEILINGS=${fw_dir}/ceilings.cmake
                  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/figures_${fw}.txt
                  -P ${fw_dir}/cmake/check_figures.cmake)

@@ -21,23 +21,39 @@
 # 776 / 1304 B; ceilings set about 4 % above. The largest frame, Mission::setParams (set-up
 # time, not the tick: it holds a candidate copy of every stage's parameters and constants,
 # now with the wheel-over and SMC constants), is 1128 / 2112 B: raised to 1180 / 2200 B.
+# Feature sets (include/auvlos/features.hpp): the images fly Mission<T, 8, GncFeatures> (SMC
+# heading over waypoints; no LQR design, depth hold or fields), whose core object is the
+# min_core figures; core_* is now the full Mission (gnc_core_full.cpp). Mission::setParams no
+# longer configures a copy of the Autopilot, nor Autopilot::setParams copies of its stages
+# (each stage's setParams is all or nothing; only the LQR design can fail after validation,
+# and it goes first), and the set-up functions are [[gnu::cold]] (compiled for size). Measured
+# M4 / M7: min core .text 16277 / 17369 B, full core .text 31055 / 31893 B; the stack figures
+# are now those of the images' core (largest frame LosGuidance::update, 368 / 656 B; before,
+# Mission::setParams of the full core, 1128 / 2112 B). Ceilings about 4 % above, but the M4
+# min core's at its goal, 16 KiB (4 % above would allow passing it).
 
-# Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 32450)
+# Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, min core .text <= 16 KiB)
+set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 16384)
+set(AUVLOS_FW_CEILING_m4_min_core_data_bytes 0)
+set(AUVLOS_FW_CEILING_m4_min_core_bss_bytes 0)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 32300)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 80)
-set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1180)
+set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 40)
+set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 384)
 set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 810)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2980)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2450)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 34950)
+set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 18070)
+set(AUVLOS_FW_CEILING_m7_min_core_data_bytes 0)
+set(AUVLOS_FW_CEILING_m7_min_core_bss_bytes 0)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 33170)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
-set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2200)
+set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 685)
 set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1360)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3510)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2810)

@@ -70,7 +70,8 @@ typedef enum auvlos_status {
   AUVLOS_NO_PROGRESS = 8,         /**< (planner only; not returned by this API) */
   AUVLOS_NOT_CONVERGED = 9,       /**< the LQR design's Riccati iteration did not converge */
   AUVLOS_NOT_INITIALIZED = 10,    /**< auvlos_init / auvlos_start has not succeeded yet */
-  AUVLOS_INDEX_OUT_OF_RANGE = 11  /**< an index beyond the current size */
+  AUVLOS_INDEX_OUT_OF_RANGE = 11, /**< an index beyond the current size */
+  AUVLOS_FEATURE_NOT_BUILT = 12   /**< (reduced C++ feature sets only; not returned by this API) */
 } auvlos_status_t;
 
 /** LOS steering law of one axis. */

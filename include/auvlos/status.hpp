@@ -22,6 +22,8 @@ enum class Status : std::uint8_t {
   kNotConverged,         ///< an iterative solver did not converge within its budget
   kNotInitialized,       ///< the object has no valid parameters or path yet
   kIndexOutOfRange,      ///< an index beyond the current size
+  kFeatureNotBuilt,      ///< the parameters select a stage this build's feature set leaves out
+                         ///< (features.hpp); nothing changed
 };
 
 /// Short, stable, human-readable name of a status (for logs and error messages).
@@ -39,6 +41,7 @@ constexpr const char* toString(Status s) noexcept {
     case Status::kNotConverged: return "not_converged";
     case Status::kNotInitialized: return "not_initialized";
     case Status::kIndexOutOfRange: return "index_out_of_range";
+    case Status::kFeatureNotBuilt: return "feature_not_built";
   }
   return "unknown";
 }

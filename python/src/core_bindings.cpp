@@ -166,7 +166,7 @@ void vecProperty(C& cls, const char* name, M member, const char* doc) {
 
 void bindCore(py::module_& m) {
   auto status_names = py::list();
-  for (int s = 0; s <= static_cast<int>(Status::kIndexOutOfRange); ++s) {
+  for (int s = 0; s <= static_cast<int>(Status::kFeatureNotBuilt); ++s) {
     status_names.append(toString(static_cast<Status>(s)));
   }
   m.attr("STATUS_NAMES") = status_names;

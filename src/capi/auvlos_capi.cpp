@@ -49,6 +49,7 @@ AUVLOS_SAME_STATUS(AUVLOS_NO_PROGRESS, kNoProgress);
 AUVLOS_SAME_STATUS(AUVLOS_NOT_CONVERGED, kNotConverged);
 AUVLOS_SAME_STATUS(AUVLOS_NOT_INITIALIZED, kNotInitialized);
 AUVLOS_SAME_STATUS(AUVLOS_INDEX_OUT_OF_RANGE, kIndexOutOfRange);
+AUVLOS_SAME_STATUS(AUVLOS_FEATURE_NOT_BUILT, kFeatureNotBuilt);
 #undef AUVLOS_SAME_STATUS
 
 // The C enums are the C++ enumerators, one to one.
@@ -353,7 +354,7 @@ auvlos_status_t auvlos_step(auvlos_state_t* state, const auvlos_nav_t* nav, auvl
 
 const char* auvlos_status_string(auvlos_status_t status) {
   auvlos::Status s{};
-  return toEnum(status, auvlos::Status::kIndexOutOfRange, s) ? auvlos::toString(s) : "unknown";
+  return toEnum(status, auvlos::Status::kFeatureNotBuilt, s) ? auvlos::toString(s) : "unknown";
 }
 
 }  // extern "C"

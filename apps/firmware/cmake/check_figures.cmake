@@ -1,17 +1,21 @@
 # Collect the firmware figures of one target and fail if any grows past its committed
 # ceiling (apps/firmware/ceilings.cmake).
 #
-#   cmake -DTARGET=m4 -DFIGURES=table_m4.txt -DSIZE=arm-none-eabi-size -DCORE_OBJECT=gnc_core.o
-#         -DCEILINGS=ceilings.cmake [-DOUTPUT=figures_m4.txt] -P check_figures.cmake
+#   cmake -DTARGET=m4 -DFIGURES=table_m4.txt -DSIZE=arm-none-eabi-size -DCORE_OBJECT=gnc_core_full.o
+#         -DMIN_CORE_OBJECT=gnc_core.o -DCEILINGS=ceilings.cmake [-DOUTPUT=figures_m4.txt]
+#         -P check_figures.cmake
 #
 # Figures:
-#  core_text_bytes, core_data_bytes, core_bss_bytes   arm-none-eabi-size of the core object
-#  stack_static_max_frame_bytes   largest frame in the core object's -fstack-usage file
+#  core_text_bytes, core_data_bytes, core_bss_bytes   arm-none-eabi-size of the full core object
+#                                 (every feature)
+#  min_core_text_bytes, min_core_data_bytes, min_core_bss_bytes   the same of the images' core
+#                                 (the demo's feature set)
+#  stack_static_max_frame_bytes   largest frame in the images' core object's -fstack-usage file
 #  stack_static_tick_frame_bytes  frame of Mission::update itself (callees not included)
 #  tick_stack_painted_bytes       deepest stack of one tick under QEMU, libm included
 #  tick_instructions_max/_mean    instructions per tick under QEMU -icount shift=0
 cmake_policy(VERSION 3.16)
-foreach(v TARGET FIGURES SIZE CORE_OBJECT CEILINGS)
+foreach(v TARGET FIGURES SIZE CORE_OBJECT MIN_CORE_OBJECT CEILINGS)
   if(NOT ${v})
     message(FATAL_ERROR "check_figures.cmake: -D${v}=... is required")
   endif()
@@ -23,17 +27,21 @@ macro(add_figure name value)
   list(APPEND names ${name})
 endmacro()
 
-# Size of the core object.
-execute_process(COMMAND ${SIZE} -B ${CORE_OBJECT} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0 OR NOT size_out MATCHES "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")
-  message(FATAL_ERROR "cannot read the size of ${CORE_OBJECT}: ${size_out}")
-endif()
-add_figure(core_text_bytes ${CMAKE_MATCH_1})
-add_figure(core_data_bytes ${CMAKE_MATCH_2})
-add_figure(core_bss_bytes ${CMAKE_MATCH_3})
+# Sizes of the core objects.
+macro(add_size_figures prefix object)
+  execute_process(COMMAND ${SIZE} -B ${object} OUTPUT_VARIABLE size_out RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR NOT size_out MATCHES "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")
+    message(FATAL_ERROR "cannot read the size of ${object}: ${size_out}")
+  endif()
+  add_figure(${prefix}_text_bytes ${CMAKE_MATCH_1})
+  add_figure(${prefix}_data_bytes ${CMAKE_MATCH_2})
+  add_figure(${prefix}_bss_bytes ${CMAKE_MATCH_3})
+endmacro()
+add_size_figures(core ${CORE_OBJECT})
+add_size_figures(min_core ${MIN_CORE_OBJECT})
 
-# Largest frame in the -fstack-usage file written next to the object.
-string(REGEX REPLACE "\\.[^./]+$" ".su" su_file "${CORE_OBJECT}")
+# Largest frame in the -fstack-usage file written next to the images' core object (what flies).
+string(REGEX REPLACE "\\.[^./]+$" ".su" su_file "${MIN_CORE_OBJECT}")
 if(NOT EXISTS ${su_file})
   message(FATAL_ERROR "no stack-usage file ${su_file} (is the core built with -fstack-usage?)")
 endif()
@@ -53,7 +61,7 @@ foreach(line IN LISTS su_lines)
       set(max_frame ${frame})
       set(max_frame_fn "${fn}")
     endif()
-    if(fn MATCHES "Mission<T, N>::update\\(")
+    if(fn MATCHES "Mission<T, N(, Features)?>::update\\(")
       set(tick_frame ${frame})
     endif()
   endif()
@@ -90,7 +98,7 @@ foreach(name IN LISTS names)
   endif()
 endforeach()
 string(APPEND report "  largest static frame: ${max_frame_fn}\n")
-foreach(required tick_instructions_max tick_stack_painted_bytes core_text_bytes
+foreach(required tick_instructions_max tick_stack_painted_bytes core_text_bytes min_core_text_bytes
                  stack_static_tick_frame_bytes)
   if(NOT DEFINED figure_${required})
     list(APPEND failed "${required} (missing)")

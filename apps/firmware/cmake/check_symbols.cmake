@@ -2,12 +2,16 @@
 # contains heap, C++ runtime-support or abort/assert symbols.
 #
 #   cmake -DNM=arm-none-eabi-nm -DIMAGE=app.elf [-DEXPECT=malloc] -P check_symbols.cmake
+#   cmake -DNM=arm-none-eabi-nm -DIMAGE=core.o "-DABSENT=LqrHeading;solveDare" [-DEXPECT=solveDare]
+#         -P check_symbols.cmake
 #
-# With EXPECT, the check is inverted for a canary image: it passes only when the named
-# symbol is among those found (so the check itself is shown to work).
+# With ABSENT, the forbidden symbols are instead those whose demangled name contains one of
+# the listed words (code a reduced feature set must leave out; an object file works too).
+# With EXPECT, the check is inverted for a canary: it passes only when a found symbol is, or
+# (with ABSENT) contains, EXPECT (so the check itself is shown to work).
 cmake_policy(VERSION 3.16)
 if(NOT NM OR NOT IMAGE)
-  message(FATAL_ERROR "usage: cmake -DNM=<nm> -DIMAGE=<elf> [-DEXPECT=<symbol>] -P check_symbols.cmake")
+  message(FATAL_ERROR "usage: cmake -DNM=<nm> -DIMAGE=<elf> [-DABSENT=<words>] [-DEXPECT=<symbol>] -P check_symbols.cmake")
 endif()
 execute_process(COMMAND ${NM} -C ${IMAGE} OUTPUT_VARIABLE listing RESULT_VARIABLE rc
                 ERROR_VARIABLE err)
@@ -18,6 +22,12 @@ endif()
 # Exact names (also their newlib reentrant forms _name_r) and prefixes.
 set(forbidden_names malloc free realloc calloc _sbrk abort __assert_func __assert)
 set(forbidden_prefixes "operator new" "operator delete" "__cxa_" "_Unwind_" "__gxx_personality")
+set(forbidden_words "")  # anywhere in the name
+if(DEFINED ABSENT)
+  set(forbidden_names "")
+  set(forbidden_prefixes "")
+  set(forbidden_words ${ABSENT})
+endif()
 
 set(found "")
 string(REPLACE "\n" ";" lines "${listing}")
@@ -33,9 +43,9 @@ foreach(line IN LISTS lines)
       set(hit TRUE)
     endif()
   endforeach()
-  foreach(p IN LISTS forbidden_prefixes)
+  foreach(p IN LISTS forbidden_prefixes forbidden_words)
     string(FIND "${name}" "${p}" pos)
-    if(pos EQUAL 0)
+    if(pos EQUAL 0 OR (NOT pos EQUAL -1 AND p IN_LIST forbidden_words))
       set(hit TRUE)
     endif()
   endforeach()
@@ -47,7 +57,13 @@ list(REMOVE_DUPLICATES found)
 
 get_filename_component(image_name ${IMAGE} NAME)
 if(DEFINED EXPECT)
-  if("${EXPECT}" IN_LIST found)
+  set(expected_found FALSE)
+  foreach(name IN LISTS found)
+    if(name STREQUAL EXPECT OR (DEFINED ABSENT AND name MATCHES "${EXPECT}"))
+      set(expected_found TRUE)
+    endif()
+  endforeach()
+  if(expected_found)
     message(STATUS "symbol check of ${image_name} found ${EXPECT}, as a canary must: ${found}")
   else()
     message(FATAL_ERROR "symbol check of canary ${image_name} did not find ${EXPECT} (found: ${found})")
@@ -58,4 +74,8 @@ if(found)
   string(REPLACE ";" "\n  " pretty "${found}")
   message(FATAL_ERROR "${image_name} links forbidden symbols:\n  ${pretty}")
 endif()
-message(STATUS "${image_name}: no heap, C++ runtime-support, abort or assert symbols")
+if(DEFINED ABSENT)
+  message(STATUS "${image_name}: no symbol containing any of ${ABSENT}")
+else()
+  message(STATUS "${image_name}: no heap, C++ runtime-support, abort or assert symbols")
+endif()

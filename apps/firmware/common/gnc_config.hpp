@@ -6,12 +6,14 @@
 /// semihosting test image and the host table program all run it, so the host-vs-target
 /// comparison and the size, stack and instruction figures are of what flies.
 ///
-/// This header only fixes what a firmware build chooses: the mission capacity, the control
-/// period and the parameter set of the demo vehicle.
+/// This header only fixes what a firmware build chooses: the mission capacity, the feature set
+/// (what the demo flies: SMC heading over waypoints, LOS pitch), the control period and the
+/// parameter set of the demo vehicle.
 #pragma once
 
 #include <cstddef>
 
+#include "auvlos/features.hpp"
 #include "auvlos/mission/mission.hpp"
 #include "auvlos/path/waypoint_path.hpp"
 #include "auvlos/types.hpp"
@@ -25,9 +27,19 @@ inline constexpr std::size_t kMissionCapacity = 8;
 template <class T>
 using MissionPath = WaypointPath<T, kMissionCapacity>;
 
-/// The guidance-and-control tick of the images: the core's Mission.
+/// What the images' mission flies, and so all that their core compiles in: SMC heading,
+/// LOS pitch (no depth hold), waypoints (no vector fields). The LQR heading law and its
+/// DARE design are not linked; firmwareParams() selects nothing else.
+using GncFeatures = auvlos::SmcWaypointFeatures;
+
+/// The guidance-and-control tick of the images: the core's Mission with GncFeatures.
 template <class T>
-using GncMission = auvlos::Mission<T, kMissionCapacity>;
+using GncMission = auvlos::Mission<T, kMissionCapacity, GncFeatures>;
+
+/// The core's Mission with every feature (what the C API and the simulator run), for the
+/// full core's size figure.
+template <class T>
+using GncMissionFull = auvlos::Mission<T, kMissionCapacity>;
 
 /// Control period dt of the fixed-rate loop [s] (10 Hz).
 template <class T>

@@ -9,6 +9,11 @@
 ///
 /// Sign conventions: rudder delta_r > 0 turns to starboard (r > 0); stern plane delta_s > 0
 /// pitches the nose down; theta > 0 is nose up; depth z > 0 down.
+///
+/// Feature set (features.hpp): `Autopilot<T, Features>` compiles in only the heading laws and
+/// vertical modes its Features name; the others are empty members whose code is not
+/// instantiated (without kLqrHeading no DARE design is linked). Parameters selecting a
+/// left-out law or mode are refused with Status::kFeatureNotBuilt.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +23,7 @@
 #include "auvlos/control/lqr_heading.hpp"
 #include "auvlos/control/pitch_smc.hpp"
 #include "auvlos/control/speed_controller.hpp"
+#include "auvlos/features.hpp"
 #include "auvlos/math/finite.hpp"
 #include "auvlos/nav/nav_state.hpp"
 #include "auvlos/status.hpp"
@@ -71,28 +77,45 @@ struct ActuatorCommand {
   Status status{Status::kNotInitialized};  ///< kOk, or why the previous command is held
 };
 
-/// Heading, pitch/depth and speed control as one stage.
-/// Invariant: the stored parameters were accepted by every selected controller.
-template <class T>
+/// Heading, pitch/depth and speed control as one stage, with the laws and modes of
+/// `Features` compiled in (features.hpp; default: all).
+/// Invariant: the stored parameters were accepted by every selected controller, and select
+/// only stages that Features builds.
+template <class T, class Features = AllFeatures>
 class Autopilot {
   static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
+  static_assert(detail::isFeatureSet<Features>(), "auvlos: a feature set needs a heading law");
 
  public:
   /// Range check of every selected stage's parameters. Pure: no controller is configured and
   /// no LQR design is run (a design that does not converge is reported by setParams).
-  /// @return kOk or kInvalidParameter
-  [[nodiscard]] static Status validate(const AutopilotParams<T>& p) noexcept {
+  /// Set-up, not the tick (as setParams): marked cold, compiled for size by GCC.
+  /// @return kOk, kInvalidParameter, or kFeatureNotBuilt (a heading law or vertical mode that
+  ///         Features leaves out)
+  [[nodiscard, gnu::cold]] static Status validate(const AutopilotParams<T>& p) noexcept {
     if (p.heading_law != HeadingLaw::kSmc && p.heading_law != HeadingLaw::kLqr) {
       return Status::kInvalidParameter;
     }
     if (p.vertical != VerticalControl::kPitch && p.vertical != VerticalControl::kDepth) {
       return Status::kInvalidParameter;
     }
-    const bool heading_ok = p.heading_law == HeadingLaw::kSmc
-                                ? HeadingSmc<T>().setParams(p.heading_smc) == Status::kOk
-                                : lqrHeadingParamsValid(p.heading_lqr) &&
-                                      AngleReferenceModel<T>().setParams(p.heading_lqr.reference) == Status::kOk;
-    const bool depth_ok = p.vertical != VerticalControl::kDepth || DepthHold<T>().setParams(p.depth) == Status::kOk;
+    const bool lqr = p.heading_law == HeadingLaw::kLqr;
+    const bool depth = p.vertical == VerticalControl::kDepth;
+    if ((lqr && !Features::kLqrHeading) || (!lqr && !Features::kSmcHeading) || (depth && !Features::kDepthHold)) {
+      return Status::kFeatureNotBuilt;
+    }
+    bool heading_ok = false;
+    if constexpr (Features::kLqrHeading) {
+      heading_ok = lqr && lqrHeadingParamsValid(p.heading_lqr) &&
+                   AngleReferenceModel<T>().setParams(p.heading_lqr.reference) == Status::kOk;
+    }
+    if constexpr (Features::kSmcHeading) {
+      heading_ok = heading_ok || (!lqr && HeadingSmc<T>().setParams(p.heading_smc) == Status::kOk);
+    }
+    bool depth_ok = !depth;
+    if constexpr (Features::kDepthHold) {
+      depth_ok = depth_ok || DepthHold<T>().setParams(p.depth) == Status::kOk;
+    }
     const bool ok = heading_ok && depth_ok && PitchSmc<T>().setParams(p.pitch) == Status::kOk &&
                     SpeedController<T>().setParams(p.speed) == Status::kOk;
     return ok ? Status::kOk : Status::kInvalidParameter;
@@ -106,50 +129,52 @@ class Autopilot {
   /// reference-model state (new gains act from the next update on). Changing the heading law
   /// restarts the heading loop; changing the vertical mode restarts the depth loop. Pitch and
   /// speed loops always keep their state.
-  /// @return kOk, or the first failing stage's status (kInvalidParameter, kNonFiniteInput,
+  /// @return kOk, or the first failing stage's status (kInvalidParameter, kFeatureNotBuilt,
   ///         kNotConverged for an LQR whose Riccati iteration did not converge)
-  [[nodiscard]] Status setParams(const AutopilotParams<T>& p) noexcept {
-    if (validate(p) != Status::kOk) {
-      return Status::kInvalidParameter;
+  [[nodiscard, gnu::cold]] Status setParams(const AutopilotParams<T>& p) noexcept {
+    const Status v = validate(p);
+    if (v != Status::kOk) {
+      return v;
     }
     const bool heading_restarts = !configured_ || p.heading_law != params_.heading_law;
     const bool depth_restarts = !configured_ || p.vertical != params_.vertical;
-    // Configure copies of the live stages first, so that a failure changes nothing.
-    HeadingSmc<T> heading_smc = heading_smc_;
-    LqrHeading<T> heading_lqr = heading_lqr_;
-    DepthHold<T> depth = depth_;
-    PitchSmc<T> pitch = pitch_;
-    SpeedController<T> speed = speed_;
-    Status s = p.heading_law == HeadingLaw::kSmc ? heading_smc.setParams(p.heading_smc)
-                                                 : heading_lqr.setParams(p.heading_lqr);
-    s = s == Status::kOk && p.vertical == VerticalControl::kDepth ? depth.setParams(p.depth) : s;
-    s = s == Status::kOk ? pitch.setParams(p.pitch) : s;
-    s = s == Status::kOk ? speed.setParams(p.speed) : s;
-    if (s != Status::kOk) {
-      return s;
+    // Every stage's setParams is all or nothing, and on validated parameters only the LQR
+    // design can still fail (kNotConverged): it goes first, so that a failure changes nothing.
+    if constexpr (Features::kLqrHeading) {
+      if (p.heading_law == HeadingLaw::kLqr) {
+        const Status s = heading_lqr_.setParams(p.heading_lqr);
+        if (s != Status::kOk) {
+          return s;
+        }
+      }
     }
+    if constexpr (Features::kSmcHeading) {
+      if (p.heading_law == HeadingLaw::kSmc) {
+        static_cast<void>(heading_smc_.setParams(p.heading_smc));
+      }
+    }
+    if constexpr (Features::kDepthHold) {
+      if (p.vertical == VerticalControl::kDepth) {
+        static_cast<void>(depth_.setParams(p.depth));
+      }
+    }
+    static_cast<void>(pitch_.setParams(p.pitch));
+    static_cast<void>(speed_.setParams(p.speed));
     if (heading_restarts) {
-      heading_smc.reset();
-      heading_lqr.reset();
+      resetHeading();
     }
     if (depth_restarts) {
-      depth.reset();
+      resetDepth();
     }
     params_ = p;
-    heading_smc_ = heading_smc;
-    heading_lqr_ = heading_lqr;
-    depth_ = depth;
-    pitch_ = pitch;
-    speed_ = speed;
     configured_ = true;
     return Status::kOk;
   }
 
   /// Back to zero integrators and reference-model states; keeps the parameters.
   void reset() noexcept {
-    heading_smc_.reset();
-    heading_lqr_.reset();
-    depth_.reset();
+    resetHeading();
+    resetDepth();
     pitch_.reset();
     speed_.reset();
     last_ = ActuatorCommand<T>{};
@@ -175,23 +200,29 @@ class Autopilot {
     Status status = Status::kOk;
     const auto worst = [&status](Status s) noexcept { status = status == Status::kOk ? s : status; };
 
-    if (params_.heading_law == HeadingLaw::kLqr) {
-      const auto h = heading_lqr_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
-      out.rudder_rad = h.rudder_rad;
-      out.rudder_saturated = h.saturated;
-      worst(h.status);
+    if (lqrSelected()) {
+      if constexpr (Features::kLqrHeading) {
+        const auto h = heading_lqr_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
+        out.rudder_rad = h.rudder_rad;
+        out.rudder_saturated = h.saturated;
+        worst(h.status);
+      }
     } else {
-      const auto h = heading_smc_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
-      out.rudder_rad = h.rudder_rad;
-      out.rudder_saturated = h.saturated;
-      worst(h.status);
+      if constexpr (Features::kSmcHeading) {
+        const auto h = heading_smc_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
+        out.rudder_rad = h.rudder_rad;
+        out.rudder_saturated = h.saturated;
+        worst(h.status);
+      }
     }
 
     out.pitch_cmd_rad = ref.pitch_rad;
-    if (params_.vertical == VerticalControl::kDepth) {
-      const auto d = depth_.update(ref.depth_m, nav.pos_ned.z(), dt_s);
-      out.pitch_cmd_rad = d.pitch_cmd_rad;
-      worst(d.status);
+    if (depthSelected()) {
+      if constexpr (Features::kDepthHold) {
+        const auto d = depth_.update(ref.depth_m, nav.pos_ned.z(), dt_s);
+        out.pitch_cmd_rad = d.pitch_cmd_rad;
+        worst(d.status);
+      }
     }
     const auto q = pitch_.update(out.pitch_cmd_rad, nav.pitch_rad, nav.pitch_rate_radps, dt_s);
     out.stern_plane_rad = q.stern_plane_rad;
@@ -224,11 +255,39 @@ class Autopilot {
     return out;
   }
 
+  /// The accepted parameters select the LQR heading law (a constant when Features has one law).
+  bool lqrSelected() const noexcept {
+    if constexpr (Features::kLqrHeading && Features::kSmcHeading) {
+      return params_.heading_law == HeadingLaw::kLqr;
+    } else {
+      return Features::kLqrHeading;
+    }
+  }
+  /// The accepted parameters select depth hold (false when Features leaves it out).
+  bool depthSelected() const noexcept {
+    return Features::kDepthHold && params_.vertical == VerticalControl::kDepth;
+  }
+
+  void resetHeading() noexcept {
+    if constexpr (Features::kSmcHeading) {
+      heading_smc_.reset();
+    }
+    if constexpr (Features::kLqrHeading) {
+      heading_lqr_.reset();
+    }
+  }
+  void resetDepth() noexcept {
+    if constexpr (Features::kDepthHold) {
+      depth_.reset();
+    }
+  }
+
   AutopilotParams<T> params_{};      ///< accepted parameters
   bool configured_{false};           ///< setParams has succeeded once
-  HeadingSmc<T> heading_smc_{};      ///< yaw loop, HeadingLaw::kSmc
-  LqrHeading<T> heading_lqr_{};      ///< yaw loop, HeadingLaw::kLqr (unconfigured otherwise)
-  DepthHold<T> depth_{};             ///< depth outer loop, VerticalControl::kDepth
+  detail::StageIf<Features::kSmcHeading, HeadingSmc<T>> heading_smc_{};  ///< yaw loop, HeadingLaw::kSmc
+  detail::StageIf<Features::kLqrHeading, LqrHeading<T>> heading_lqr_{};  ///< yaw loop, HeadingLaw::kLqr
+                                                                         ///< (unconfigured otherwise)
+  detail::StageIf<Features::kDepthHold, DepthHold<T>> depth_{};  ///< depth outer loop, VerticalControl::kDepth
   PitchSmc<T> pitch_{};              ///< pitch loop
   SpeedController<T> speed_{};       ///< propeller loop
   ActuatorCommand<T> last_{};        ///< last valid command (held on bad input)

@@ -19,12 +19,31 @@
 /// | `setParams` (retune) | history kept | leg, law states kept | kept where the stage's structure is unchanged (Autopilot::setParams) |
 /// | `setPath`/`setLine`/`setOrbit` (replan) | kept | restarts on the new path (leg 0, law states zero, distance flown zero) | kept with Replan::kKeepControl, reset with kResetControl |
 /// | `reset` | forgotten | restarts | reset |
+///
+/// Feature set (include/auvlos/features.hpp): `Mission<T, N, Features>` compiles in only the
+/// heading laws, vertical modes and path sources its Features name; the default, AllFeatures,
+/// is everything (the simulator, the C API and the Python module use it). A firmware build
+/// names what its mission flies and links nothing else, e.g. SMC heading over waypoints:
+///
+///   struct MyFeatures : auvlos::AllFeatures {        // or auvlos::SmcWaypointFeatures
+///     static constexpr bool kLqrHeading = false;     // no LQR design (DARE solver) linked
+///     static constexpr bool kDepthHold = false;
+///     static constexpr bool kLineField = false;      // setLine refused
+///     static constexpr bool kOrbitField = false;     // setOrbit refused
+///   };
+///   auvlos::Mission<float, 8, MyFeatures> mission;
+///
+/// A reduced Mission flies bit for bit as the full one on the features it has; what selects a
+/// left-out feature (AutopilotParams::heading_law or ::vertical in setParams/validate, setLine,
+/// setOrbit) is refused with Status::kFeatureNotBuilt and changes nothing. The parameters of a
+/// left-out stage (e.g. MissionParams::line) are then neither read nor checked.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
 #include "auvlos/autopilot/autopilot.hpp"
+#include "auvlos/features.hpp"
 #include "auvlos/field/line_field.hpp"
 #include "auvlos/field/orbit_field.hpp"
 #include "auvlos/field/path_field_common.hpp"
@@ -79,13 +98,16 @@ struct MissionOutput {
   Status status{Status::kNotInitialized};  ///< kOk, kFinished, or why the output is held
 };
 
-/// The guidance-and-control tick over a waypoint path of capacity N, or a vector field.
+/// The guidance-and-control tick over a waypoint path of capacity N, or a vector field, with
+/// the stages of `Features` compiled in (features.hpp; default: all).
 /// Invariant: every returned output is finite; a held output repeats the last valid command.
-template <class T, std::size_t N>
+template <class T, std::size_t N, class Features = AllFeatures>
 class Mission {
   static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");
 
  public:
+  using FeatureSet = Features;
+  using Control = Autopilot<T, Features>;
   using Params = MissionParams<T>;
   using Output = MissionOutput<T>;
   using Path = WaypointPath<T, N>;
@@ -97,8 +119,12 @@ class Mission {
   /// runs (a design that does not converge is reported by setParams as kNotConverged).
   /// @param shortest_segment_m shortest leg of the path to fly (radius switching rules must
   ///        be shorter), or 0 when not known yet [m]
-  /// @return kOk, kNonFiniteInput or kInvalidParameter
-  [[nodiscard]] static Status validate(const Params& p, T shortest_segment_m = T(0)) noexcept {
+  /// Set-up, not the tick: like setParams, setPath and startSource it is marked cold, which
+  /// GCC compiles for size (the firmware core's .text) and places apart from the tick.
+  /// @return kOk, kNonFiniteInput, kInvalidParameter or kFeatureNotBuilt (a heading law or
+  ///         vertical mode Features leaves out; the parameters of left-out path sources are
+  ///         not checked)
+  [[nodiscard, gnu::cold]] static Status validate(const Params& p, T shortest_segment_m = T(0)) noexcept {
     const Status nav = NavMonitor<T>().setParams(p.navigation);
     if (nav != Status::kOk) {
       return nav;
@@ -107,37 +133,45 @@ class Mission {
     if (g != Status::kOk) {
       return g;
     }
-    const Status line = LineField<T>().setParams(p.line);
-    if (line != Status::kOk) {
-      return line;
+    if constexpr (Features::kLineField) {
+      const Status line = LineField<T>().setParams(p.line);
+      if (line != Status::kOk) {
+        return line;
+      }
     }
-    const Status orbit = OrbitField<T>().setParams(p.orbit);
-    if (orbit != Status::kOk) {
-      return orbit;
+    if constexpr (Features::kOrbitField) {
+      const Status orbit = OrbitField<T>().setParams(p.orbit);
+      if (orbit != Status::kOk) {
+        return orbit;
+      }
     }
-    return Autopilot<T>::validate(p.control);
+    return Control::validate(p.control);
   }
 
   /// Validate and take every parameter (retune); on error nothing changes. The LQR heading
   /// design runs here, and only when HeadingLaw::kLqr is chosen with a designed gain.
   /// States kept as in the file comment's table.
-  /// @return kOk, kNonFiniteInput, kInvalidParameter or kNotConverged
-  [[nodiscard]] Status setParams(const Params& p) noexcept {
+  /// @return kOk, kNonFiniteInput, kInvalidParameter, kFeatureNotBuilt or kNotConverged
+  [[nodiscard, gnu::cold]] Status setParams(const Params& p) noexcept {
     const Status v = validate(p, source_ == PathSourceKind::kWaypoints ? los_.path().shortestSegment() : T(0));
     if (v != Status::kOk) {
       return v;
     }
-    Autopilot<T> control = control_;
-    const Status c = control.setParams(p.control);
+    // All or nothing: on validated parameters only the LQR design can fail, and then the
+    // Autopilot is unchanged and nothing else has been touched yet.
+    const Status c = control_.setParams(p.control);
     if (c != Status::kOk) {
       return c;
     }
     // Validated above: none of these can fail now.
     static_cast<void>(nav_.setParams(p.navigation));
     static_cast<void>(los_.setParams(p.guidance));
-    static_cast<void>(line_.setParams(p.line));
-    static_cast<void>(orbit_.setParams(p.orbit));
-    control_ = control;
+    if constexpr (Features::kLineField) {
+      static_cast<void>(line_.setParams(p.line));
+    }
+    if constexpr (Features::kOrbitField) {
+      static_cast<void>(orbit_.setParams(p.orbit));
+    }
     params_ = p;
     configured_ = true;
     return Status::kOk;
@@ -146,7 +180,7 @@ class Mission {
   /// Fly a waypoint path from its first leg (replan). Needs setParams first.
   /// @return kOk, kNotInitialized, or the guidance's refusal (kPathTooShort,
   ///         kDegenerateSegment, kInvalidParameter); on error nothing changes
-  [[nodiscard]] Status setPath(const Path& path, Replan replan = Replan::kResetControl) noexcept {
+  [[nodiscard, gnu::cold]] Status setPath(const Path& path, Replan replan = Replan::kResetControl) noexcept {
     if (!configured_) {
       return Status::kNotInitialized;
     }
@@ -161,21 +195,30 @@ class Mission {
   /// @param origin_ned a point of the line; its z is the depth to hold, NED [m]
   /// @param course_rad course of the line chi_q, clockwise from north [rad]
   /// @param length_m the mission finishes after this distance flown, > 0 [m]
-  /// @return kOk, kNotInitialized, kNonFiniteInput or kInvalidParameter; on error nothing changes
+  /// @return kOk, kNotInitialized, kNonFiniteInput, kInvalidParameter, or kFeatureNotBuilt
+  ///         without Features::kLineField; on error nothing changes
   [[nodiscard]] Status setLine(const Vec3<T>& origin_ned, T course_rad, T length_m,
                                Replan replan = Replan::kResetControl) noexcept {
-    const Status l = checkLength(length_m);
-    if (l != Status::kOk) {
-      return l;
+    if constexpr (!Features::kLineField) {
+      static_cast<void>(origin_ned);
+      static_cast<void>(course_rad);
+      static_cast<void>(length_m);
+      static_cast<void>(replan);
+      return Status::kFeatureNotBuilt;
+    } else {
+      const Status l = checkLength(length_m);
+      if (l != Status::kOk) {
+        return l;
+      }
+      LineField<T> line = line_;
+      const Status s = line.setLine(origin_ned, course_rad);
+      if (s == Status::kOk) {
+        line_ = line;
+        field_length_m_ = length_m;
+        startSource(PathSourceKind::kLineField, replan);
+      }
+      return s;
     }
-    LineField<T> line = line_;
-    const Status s = line.setLine(origin_ned, course_rad);
-    if (s == Status::kOk) {
-      line_ = line;
-      field_length_m_ = length_m;
-      startSource(PathSourceKind::kLineField, replan);
-    }
-    return s;
   }
 
   /// Follow a circle by its vector field (replan).
@@ -183,21 +226,31 @@ class Mission {
   /// @param radius_m radius rho, > 0 [m]
   /// @param direction clockwise or counter-clockwise seen from above
   /// @param length_m the mission finishes after this distance flown, > 0 [m]
-  /// @return kOk, kNotInitialized, kNonFiniteInput or kInvalidParameter; on error nothing changes
+  /// @return kOk, kNotInitialized, kNonFiniteInput, kInvalidParameter, or kFeatureNotBuilt
+  ///         without Features::kOrbitField; on error nothing changes
   [[nodiscard]] Status setOrbit(const Vec3<T>& centre_ned, T radius_m, OrbitDirection direction, T length_m,
                                 Replan replan = Replan::kResetControl) noexcept {
-    const Status l = checkLength(length_m);
-    if (l != Status::kOk) {
-      return l;
+    if constexpr (!Features::kOrbitField) {
+      static_cast<void>(centre_ned);
+      static_cast<void>(radius_m);
+      static_cast<void>(direction);
+      static_cast<void>(length_m);
+      static_cast<void>(replan);
+      return Status::kFeatureNotBuilt;
+    } else {
+      const Status l = checkLength(length_m);
+      if (l != Status::kOk) {
+        return l;
+      }
+      OrbitField<T> orbit = orbit_;
+      const Status s = orbit.setOrbit(centre_ned, radius_m, direction);
+      if (s == Status::kOk) {
+        orbit_ = orbit;
+        field_length_m_ = length_m;
+        startSource(PathSourceKind::kOrbitField, replan);
+      }
+      return s;
     }
-    OrbitField<T> orbit = orbit_;
-    const Status s = orbit.setOrbit(centre_ned, radius_m, direction);
-    if (s == Status::kOk) {
-      orbit_ = orbit;
-      field_length_m_ = length_m;
-      startSource(PathSourceKind::kOrbitField, replan);
-    }
-    return s;
   }
 
   /// Back to the start of the current path: navigation history forgotten, guidance at its
@@ -227,7 +280,7 @@ class Mission {
   [[nodiscard]] const Params& params() const noexcept { return params_; }
   [[nodiscard]] PathSourceKind source() const noexcept { return source_; }
   [[nodiscard]] const LosGuidance<T, N>& guidance() const noexcept { return los_; }
-  [[nodiscard]] const Autopilot<T>& control() const noexcept { return control_; }
+  [[nodiscard]] const Control& control() const noexcept { return control_; }
   [[nodiscard]] const NavMonitor<T>& navigation() const noexcept { return nav_; }
   [[nodiscard]] const Output& lastOutput() const noexcept { return last_; }
   /// Distance flown along a field mission since it was set [m] (0 for waypoint paths).
@@ -244,7 +297,7 @@ class Mission {
     return length_m > T(0) ? Status::kOk : Status::kInvalidParameter;
   }
 
-  void startSource(PathSourceKind source, Replan replan) noexcept {
+  [[gnu::cold]] void startSource(PathSourceKind source, Replan replan) noexcept {
     source_ = source;
     if (source == PathSourceKind::kWaypoints) {
       los_.reset();
@@ -332,34 +385,66 @@ class Mission {
   /// The line or orbit field into last_.guidance and last_.reference. The distance flown is
   /// the sum of the steps between the positions fed to the tick.
   Status fieldTick(const NavState<T>& nav) noexcept {
-    const bool line = source_ == PathSourceKind::kLineField;
-    const PathFieldOutput<T> f = line ? line_.compute(nav.pos_ned) : orbit_.compute(nav.pos_ned);
-    if (f.status != Status::kOk) {
-      return f.status;
+    if constexpr (!kHasFields) {
+      static_cast<void>(nav);
+      return Status::kNotInitialized;  // not reached: no field can be set
+    } else {
+      const PathFieldOutput<T> f = fieldCompute(nav.pos_ned);
+      if (f.status != Status::kOk) {
+        return f.status;
+      }
+      flown_m_ += has_position_ ? (nav.pos_ned - last_position_).norm() : T(0);
+      last_position_ = nav.pos_ned;
+      has_position_ = true;
+      const bool finished = flown_m_ >= field_length_m_;
+      LosOutput<T>& g = last_.guidance;
+      g.heading_rad = headingForCourse(f.course_rad, nav.surge_mps, nav.sway_mps);
+      g.pitch_rad = f.pitch_rad;
+      g.speed_mps = params_.guidance.default_speed_mps;
+      g.segment = 0;
+      g.path_azimuth_rad = f.course_rad;
+      g.along_track_m = flown_m_;
+      g.cross_track_m = f.cross_track_m;
+      g.vertical_track_m = f.depth_error_m;
+      g.along_track_fraction = flown_m_ / field_length_m_;
+      g.lyapunov = T(0.5) * (f.cross_track_m * f.cross_track_m + f.depth_error_m * f.depth_error_m);
+      g.switched = finished && !g.finished;
+      g.finished = finished;
+      g.status = finished ? Status::kFinished : Status::kOk;
+      last_.reference.heading_rad = g.heading_rad;
+      last_.reference.pitch_rad = f.pitch_rad;
+      last_.reference.speed_mps = g.speed_mps;
+      last_.reference.depth_m = fieldDepth();
+      return Status::kOk;
     }
-    flown_m_ += has_position_ ? (nav.pos_ned - last_position_).norm() : T(0);
-    last_position_ = nav.pos_ned;
-    has_position_ = true;
-    const bool finished = flown_m_ >= field_length_m_;
-    LosOutput<T>& g = last_.guidance;
-    g.heading_rad = headingForCourse(f.course_rad, nav.surge_mps, nav.sway_mps);
-    g.pitch_rad = f.pitch_rad;
-    g.speed_mps = params_.guidance.default_speed_mps;
-    g.segment = 0;
-    g.path_azimuth_rad = f.course_rad;
-    g.along_track_m = flown_m_;
-    g.cross_track_m = f.cross_track_m;
-    g.vertical_track_m = f.depth_error_m;
-    g.along_track_fraction = flown_m_ / field_length_m_;
-    g.lyapunov = T(0.5) * (f.cross_track_m * f.cross_track_m + f.depth_error_m * f.depth_error_m);
-    g.switched = finished && !g.finished;
-    g.finished = finished;
-    g.status = finished ? Status::kFinished : Status::kOk;
-    last_.reference.heading_rad = g.heading_rad;
-    last_.reference.pitch_rad = f.pitch_rad;
-    last_.reference.speed_mps = g.speed_mps;
-    last_.reference.depth_m = line ? line_.origin().z() : orbit_.centre().z();
-    return Status::kOk;
+  }
+
+  static constexpr bool kHasFields = Features::kLineField || Features::kOrbitField;
+
+  /// The active field's output at pos_ned.
+  PathFieldOutput<T> fieldCompute(const Vec3<T>& pos_ned) noexcept {
+    if constexpr (Features::kLineField && Features::kOrbitField) {
+      return source_ == PathSourceKind::kLineField ? line_.compute(pos_ned) : orbit_.compute(pos_ned);
+    } else if constexpr (Features::kLineField) {
+      return line_.compute(pos_ned);
+    } else if constexpr (Features::kOrbitField) {
+      return orbit_.compute(pos_ned);
+    } else {
+      static_cast<void>(pos_ned);
+      return PathFieldOutput<T>{};
+    }
+  }
+  /// Depth the active field holds, NED z [m].
+  T fieldDepth() const noexcept {
+    if constexpr (Features::kLineField && Features::kOrbitField) {
+      return source_ == PathSourceKind::kLineField ? line_.origin().z() : orbit_.centre().z();
+    } else if constexpr (Features::kLineField) {
+      return line_.origin().z();
+    } else if constexpr (Features::kOrbitField) {
+      return orbit_.centre().z();
+    } else {
+      return T(0);
+    }
   }
 
   Output held(Status status) const noexcept {
@@ -377,15 +462,15 @@ class Mission {
   PathSourceKind source_{PathSourceKind::kNone};  ///< active path source
   NavMonitor<T> nav_{};                 ///< navigation-health check
   LosGuidance<T, N> los_{};             ///< waypoint guidance
-  LineField<T> line_{};                 ///< line field
-  OrbitField<T> orbit_{};               ///< orbit field
+  detail::StageIf<Features::kLineField, LineField<T>> line_{};     ///< line field
+  detail::StageIf<Features::kOrbitField, OrbitField<T>> orbit_{};  ///< orbit field
   T field_length_m_{T(0)};              ///< length of the field mission [m]
   T flown_m_{T(0)};                     ///< distance flown on the field mission [m]
   Vec3<T> last_position_{Vec3<T>::Zero()};  ///< last position fed to a field tick, NED [m]
   bool has_position_{false};            ///< last_position_ is set
   T held_s_{T(0)};                      ///< time of the held calls since the last tick that advanced [s]
   NavCheck<T> held_check_{};            ///< navigation check of the last held call
-  Autopilot<T> control_{};              ///< controller stage
+  Control control_{};                   ///< controller stage
   Output last_{};                       ///< last valid output (held on bad input)
 };
 
