@@ -16,6 +16,7 @@
 #include "auvlos/control/reference_model.hpp"
 #include "auvlos/control/smc_law.hpp"
 #include "auvlos/control/speed_controller.hpp"
+#include "auvlos/features.hpp"
 #include "auvlos/field/landmark_field.hpp"
 #include "auvlos/field/line_field.hpp"
 #include "auvlos/field/orbit_field.hpp"

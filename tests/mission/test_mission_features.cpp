@@ -15,7 +15,8 @@
 
 using auvlos::Status;
 
-namespace {
+// A named namespace: the mission tests are built as one unity translation unit.
+namespace feature_tests {
 
 /// LQR heading and depth hold over waypoints: no SMC heading, no fields.
 struct LqrDepthFeatures : auvlos::AllFeatures {
@@ -113,7 +114,10 @@ int flySideBySide(auvlos::Mission<T, 8>& full, Reduced& reduced, auvlos::Mission
   return i;
 }
 
-}  // namespace
+}  // namespace feature_tests
+
+using feature_tests::LineOnlyFeatures;
+using feature_tests::LqrDepthFeatures;
 
 TEMPLATE_TEST_CASE("a mission without a feature refuses what selects it and changes nothing",
                    "[mission][features]", float, double) {
@@ -137,7 +141,7 @@ TEMPLATE_TEST_CASE("a mission without a feature refuses what selects it and chan
 
   Reduced mission;
   CHECK(mission.setParams(lqr) == Status::kFeatureNotBuilt);
-  CHECK(mission.setPath(threeLegs<T>()) == Status::kNotInitialized);  // the refusal configured nothing
+  CHECK(mission.setPath(feature_tests::threeLegs<T>()) == Status::kNotInitialized);  // the refusal configured nothing
   auvlos::MissionParams<T> tuned = good;
   tuned.guidance.lookahead_h_m = T(12);
   REQUIRE(mission.setParams(tuned) == Status::kOk);
@@ -179,11 +183,11 @@ TEMPLATE_TEST_CASE("a reduced mission flies bit for bit as the full one on the f
     auvlos::Mission<T, 8, auvlos::SmcWaypointFeatures> reduced;
     REQUIRE(full.setParams(p) == Status::kOk);
     REQUIRE(reduced.setParams(p) == Status::kOk);
-    REQUIRE(full.setPath(threeLegs<T>()) == Status::kOk);
-    REQUIRE(reduced.setPath(threeLegs<T>()) == Status::kOk);
+    REQUIRE(full.setPath(feature_tests::threeLegs<T>()) == Status::kOk);
+    REQUIRE(reduced.setPath(feature_tests::threeLegs<T>()) == Status::kOk);
     auvlos::MissionParams<T> retune = p;
     retune.control.heading_smc.lambda_radps = T(0.15);
-    CHECK(flySideBySide(full, reduced, retune) > 300);
+    CHECK(feature_tests::flySideBySide(full, reduced, retune) > 300);
   }
   SECTION("LQR heading and depth hold, the only heading law built") {
     p.control.heading_law = auvlos::HeadingLaw::kLqr;
@@ -193,11 +197,11 @@ TEMPLATE_TEST_CASE("a reduced mission flies bit for bit as the full one on the f
     auvlos::Mission<T, 8, LqrDepthFeatures> reduced;
     REQUIRE(full.setParams(p) == Status::kOk);
     REQUIRE(reduced.setParams(p) == Status::kOk);
-    REQUIRE(full.setPath(threeLegs<T>()) == Status::kOk);
-    REQUIRE(reduced.setPath(threeLegs<T>()) == Status::kOk);
+    REQUIRE(full.setPath(feature_tests::threeLegs<T>()) == Status::kOk);
+    REQUIRE(reduced.setPath(feature_tests::threeLegs<T>()) == Status::kOk);
     auvlos::MissionParams<T> retune = p;
     retune.control.depth.integral_gain_1ps = T(0.02);
-    CHECK(flySideBySide(full, reduced, retune) > 300);
+    CHECK(feature_tests::flySideBySide(full, reduced, retune) > 300);
   }
   SECTION("the line field, the only field built") {
     auvlos::Mission<T, 8> full;
@@ -211,6 +215,6 @@ TEMPLATE_TEST_CASE("a reduced mission flies bit for bit as the full one on the f
           Status::kFeatureNotBuilt);
     auvlos::MissionParams<T> retune = p;
     retune.guidance.default_speed_mps = T(1.4);
-    CHECK(flySideBySide(full, reduced, retune) > 300);
+    CHECK(feature_tests::flySideBySide(full, reduced, retune) > 300);
   }
 }
