@@ -29,8 +29,10 @@
 # and it goes first), and the set-up functions are [[gnu::cold]] (compiled for size). Measured
 # M4 / M7: min core .text 16277 / 17369 B, full core .text 31055 / 31893 B; the stack figures
 # are now those of the images' core (largest frame LosGuidance::update, 368 / 656 B; before,
-# Mission::setParams of the full core, 1128 / 2112 B). Ceilings about 4 % above, but the M4
-# min core's at its goal, 16 KiB (4 % above would allow passing it).
+# Mission::setParams of the full core, 1128 / 2112 B). The images' tick no longer selects the
+# heading law and vertical mode at run time: worst / mean 2679 / 2179 (M4), 3140 / 2479 (M7)
+# instructions, painted stack 752 / 1296 B. Ceilings about 4 % above, but the M4 min core's at
+# its goal, 16 KiB (4 % above would allow passing it).
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, min core .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 16384)
@@ -41,9 +43,9 @@ set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 40)
 set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 384)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 810)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2980)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2450)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 785)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2790)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2270)
 
 # Cortex-M7, double core
 set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 18070)
@@ -54,6 +56,6 @@ set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 685)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1360)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3510)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2810)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1350)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3270)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2580)
