@@ -31,30 +31,34 @@
 # are now those of the images' core (largest frame LosGuidance::update, 368 / 656 B; before,
 # Mission::setParams of the full core, 1128 / 2112 B). The images' tick no longer selects the
 # heading law and vertical mode at run time: worst / mean 2679 / 2179 (M4), 3140 / 2479 (M7)
-# instructions, painted stack 752 / 1296 B. Ceilings about 4 % above, but the M4 min core's at
-# its goal, 16 KiB (4 % above would allow passing it).
+# instructions, painted stack 752 / 1296 B. Then the held paths (Mission::held,
+# Autopilot::held) [[gnu::cold]] as well: min core .text 15981 / 17069 B, full core 30857 /
+# 31635 B, tick worst / mean 2645 / 2148 (M4), 3141 / 2481 (M7), frame of Mission::update
+# 16 / 24 B (it no longer inlines the held copy). Ceilings about 4 % above (frames: the next
+# multiple of 8),
+# but the M4 min core's at its goal, 16 KiB (4 % above would allow passing it).
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, min core .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 16384)
 set(AUVLOS_FW_CEILING_m4_min_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_min_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 32300)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 32090)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 40)
+set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 24)
 set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 384)
 set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 785)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2790)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2270)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2750)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2235)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 18070)
+set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17750)
 set(AUVLOS_FW_CEILING_m7_min_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_min_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 33170)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 32900)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
+set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 32)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 685)
 set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1350)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3270)

@@ -249,7 +249,8 @@ class Autopilot {
   [[nodiscard]] const ActuatorCommand<T>& lastCommand() const noexcept { return last_; }
 
  private:
-  ActuatorCommand<T> held(Status status) const noexcept {
+  /// The command of a step refused for its input: an unlikely path, marked cold.
+  [[gnu::cold]] ActuatorCommand<T> held(Status status) const noexcept {
     ActuatorCommand<T> out = last_;
     out.status = status;
     return out;

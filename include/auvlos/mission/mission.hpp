@@ -447,7 +447,9 @@ class Mission {
     }
   }
 
-  Output held(Status status) const noexcept {
+  /// The output of a tick that did not advance: an unlikely path, marked cold (compiled for
+  /// size, out of the tick's way).
+  [[gnu::cold]] Output held(Status status) const noexcept {
     Output out = last_;
     out.navigation = held_check_;
     out.status = status;
