@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "auvlos/config.hpp"
 #include "auvlos/guidance/los_laws.hpp"
 #include "auvlos/guidance/monitor.hpp"
 #include "auvlos/guidance/path_frame.hpp"
@@ -159,7 +160,18 @@ class LosGuidance {
     if (!(dt_s > T(0))) {
       return held(Status::kInvalidParameter);
     }
+    const Status s = updatePrechecked(pos_ned, dt_s);
+    return isValid(s) ? held_ : held(s);
+  }
 
+  /// The tick of a caller that has checked the input itself (the Mission: its navigation
+  /// check passes on finite samples only, and it refuses a bad dt): the same tick as `update`,
+  /// without the input checks, the new output left in `lastOutput()` instead of copied out.
+  /// Precondition: hasPath(), pos_ned finite, dt_s finite and > 0.
+  /// @return the output's status (kOk or kFinished), or kNonFiniteInput when finite but
+  ///         extreme input overflowed (then nothing changed)
+  [[nodiscard]] Status updatePrechecked(const Vec3<T>& pos_ned, T dt_s) noexcept {
+    AUVLOS_ASSERT(has_path_ && isFinite(pos_ned) && isFinite(dt_s) && dt_s > T(0));
     std::size_t segment = segment_;
     bool finished = finished_;
     const Leg* leg = &leg_;  // the cached leg, or next_leg after a switch
@@ -190,11 +202,10 @@ class LosGuidance {
     // not the last leg's slope, which would drive the vehicle to the surface or the seabed.
     const T elevation_rad = finished ? T(0) : leg->angles.elevation_rad;
     const T vertical_error_m = finished ? pos_ned.z() - leg->end_ned.z() : err.vertical_track_m;
-    LosOutput<T> out;
-    out.heading_rad = headingCommand(
+    const T heading_rad = headingCommand(
         leg->angles.azimuth_rad,
         axisCorrection(params_.horizontal, horizontal_, err.cross_track_m, params_.lookahead_h_m));
-    out.pitch_rad = pitchCommand(
+    const T pitch_rad = pitchCommand(
         elevation_rad, axisCorrection(params_.vertical, vertical_, vertical_error_m, lookahead_v),
         params_.max_pitch_rad);
     const LosAxisState<T> horizontal_next =
@@ -203,15 +214,27 @@ class LosGuidance {
         advanceAxis(params_.vertical, vertical_, vertical_error_m, lookahead_v, dt_s);
 
     const bool same_leg = has_previous_ && !switched;
-    out.lyapunov = lyapunovValue(err.cross_track_m, err.vertical_track_m);
-    out.lyapunov_rate = same_leg ? (out.lyapunov - held_.lyapunov) / dt_s : T(0);
+    const T lyapunov = lyapunovValue(err.cross_track_m, err.vertical_track_m);
+    const T lyapunov_rate = same_leg ? (lyapunov - held_.lyapunov) / dt_s : T(0);
+    const T speed_mps = path_.speedOr(segment + 1, params_.default_speed_mps);
+    // Checked before anything is written: the output is built in place in held_, the last
+    // valid output, which a refused update must leave as it was.
+    if (!allFinite(heading_rad, pitch_rad, speed_mps, err.along_track_m, err.cross_track_m,
+                   err.vertical_track_m, fraction, lyapunov, lyapunov_rate) ||
+        !allFinite(horizontal_next.integral_s, horizontal_next.crab_rad, vertical_next.integral_s,
+                   vertical_next.crab_rad)) {
+      return Status::kNonFiniteInput;  // finite but extreme input overflowed
+    }
     const DivergenceLimits<T>& lim = params_.divergence;
-    const T error_m = std::sqrt(T(2) * out.lyapunov);
+    const T error_m = std::sqrt(T(2) * lyapunov);
     const DivergenceTimers<T> timers =
         finished ? DivergenceTimers<T>{}
                  : monitorStep(lim, timers_, !same_leg, switched, err.along_track_m, error_m, dt_s);
 
-    out.speed_mps = path_.speedOr(segment + 1, params_.default_speed_mps);
+    LosOutput<T>& out = held_;
+    out.heading_rad = heading_rad;
+    out.pitch_rad = pitch_rad;
+    out.speed_mps = speed_mps;
     out.segment = segment;
     out.path_azimuth_rad = leg->angles.azimuth_rad;
     out.path_elevation_rad = leg->angles.elevation_rad;
@@ -219,6 +242,8 @@ class LosGuidance {
     out.cross_track_m = err.cross_track_m;
     out.vertical_track_m = err.vertical_track_m;
     out.along_track_fraction = fraction;
+    out.lyapunov = lyapunov;
+    out.lyapunov_rate = lyapunov_rate;
     out.beta_hat_rad = horizontal_.crab_rad;
     out.alpha_hat_rad = vertical_.crab_rad;
     out.integral_h_s = horizontal_.integral_s;
@@ -230,10 +255,6 @@ class LosGuidance {
     out.monitor_phase = timers.phase;
     out.status = finished ? Status::kFinished : Status::kOk;
 
-    if (!isOutputFinite(out) || !allFinite(horizontal_next.integral_s, horizontal_next.crab_rad,
-                                           vertical_next.integral_s, vertical_next.crab_rad)) {
-      return held(Status::kNonFiniteInput);  // finite but extreme input overflowed
-    }
     if (leg != &leg_) {
       leg_ = next_leg;
     }
@@ -243,8 +264,7 @@ class LosGuidance {
     vertical_ = vertical_next;
     timers_ = timers;
     has_previous_ = true;
-    held_ = out;
-    return out;
+    return out.status;
   }
 
   [[nodiscard]] const LosParams<T>& params() const noexcept { return params_; }
@@ -335,10 +355,6 @@ class LosGuidance {
     return out;
   }
 
-  static bool isOutputFinite(const LosOutput<T>& o) noexcept {
-    return allFinite(o.heading_rad, o.pitch_rad, o.speed_mps, o.along_track_m, o.cross_track_m,
-                     o.vertical_track_m, o.along_track_fraction, o.lyapunov, o.lyapunov_rate);
-  }
   static bool axisFinite(const LosAxisLaw<T>& a) noexcept {
     return allFinite(a.integral_gain, a.adaptive_gain, a.crab_bound_rad);
   }

@@ -316,11 +316,13 @@ class Mission {
   }
 
   /// LOS guidance on the waypoint path into last_.guidance and last_.reference.
+  /// Precondition (what `advance` has checked): nav finite, dt_s finite and > 0.
   Status waypointTick(const NavState<T>& nav, T dt_s) noexcept {
-    const LosOutput<T> g = los_.update(nav.pos_ned, dt_s);
-    if (!isValid(g.status)) {
-      return g.status;
+    const Status s = los_.updatePrechecked(nav.pos_ned, dt_s);
+    if (!isValid(s)) {
+      return s;
     }
+    const LosOutput<T>& g = los_.lastOutput();
     last_.guidance = g;
     last_.reference.heading_rad = g.heading_rad;
     last_.reference.pitch_rad = g.pitch_rad;

@@ -128,9 +128,9 @@ class NavMonitor {
   /// @param dt_s time since the previous sample, > 0 [s] (ignored for the first one)
   NavCheck<T> update(const NavState<T>& sample, T dt_s) noexcept {
     NavCheck<T> out;
-    out.nav = last_good_;
     out.fix_age_s = fix_age_s_;
     if (!isFinite(sample) || !isFinite(dt_s)) {
+      out.nav = last_good_;
       out.health = NavHealth::kNonFinite;
       out.action = NavAction::kHold;
       out.status = Status::kNonFiniteInput;
@@ -143,19 +143,19 @@ class NavMonitor {
       return out;
     }
     if (!(dt_s > T(0))) {
+      out.nav = last_good_;
       out.action = NavAction::kHold;
       out.status = Status::kInvalidParameter;
       return out;
     }
     out.status = Status::kOk;
     fix_age_s_ += dt_s;
-    dead_reckoned_ += deadReckoningStep(sample, dt_s);
     const Vec3<T>& p = sample.pos_ned;
 
     if ((p - last_fix_).norm() <= params_.still_tolerance_m && absolute(sample.surge_mps) >= params_.min_moving_speed_mps) {
       // No new fix while moving: dropped or frozen updates.
       out.health = fix_age_s_ > params_.stale_time_s ? NavHealth::kStale : NavHealth::kOk;
-      return deadReckoned(sample, out);
+      return deadReckoned(sample, dt_s, out);
     }
     const T reach_m = params_.max_speed_mps * fix_age_s_ + params_.jump_margin_m;
     if ((p - accepted_).norm() <= reach_m) {
@@ -178,7 +178,7 @@ class NavMonitor {
       return out;
     }
     out.health = NavHealth::kJump;
-    return deadReckoned(sample, out);
+    return deadReckoned(sample, dt_s, out);
   }
 
   [[nodiscard]] const NavMonitorParams<T>& params() const noexcept { return params_; }
@@ -204,7 +204,11 @@ class NavMonitor {
     candidate_count_ = 0;
   }
 
-  NavCheck<T> deadReckoned(const NavState<T>& sample, NavCheck<T>& out) noexcept {
+  /// The sample with its position dead-reckoned one step further. Only the ticks that feed
+  /// the dead-reckoned position advance it (its sine and cosine are the costliest part of a
+  /// check): a tick that accepts its fix restarts it there, so a step taken then is discarded.
+  NavCheck<T> deadReckoned(const NavState<T>& sample, T dt_s, NavCheck<T>& out) noexcept {
+    dead_reckoned_ += deadReckoningStep(sample, dt_s);
     out.nav = sample;
     out.nav.pos_ned = dead_reckoned_;
     out.action = NavAction::kDeadReckon;
