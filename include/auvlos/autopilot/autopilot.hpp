@@ -13,6 +13,7 @@
 
 #include <cstdint>
 
+#include "auvlos/config.hpp"
 #include "auvlos/control/depth_hold.hpp"
 #include "auvlos/control/heading_smc.hpp"
 #include "auvlos/control/lqr_heading.hpp"
@@ -171,6 +172,19 @@ class Autopilot {
     if (!(dt_s > T(0))) {
       return held(Status::kInvalidParameter);
     }
+    return updatePrechecked(ref, nav, dt_s) ? last_ : held(Status::kNonFiniteInput);
+  }
+
+  /// The step of a caller that has checked the input itself (the Mission: its navigation
+  /// check passes on finite samples only, its guidance output is finite, it refuses a bad
+  /// dt): the same step as `update`, without its input checks, the new command left in
+  /// `lastCommand()` instead of copied out.
+  /// Precondition: configured (setParams succeeded), nav and ref finite, dt_s finite and > 0.
+  /// @return true when lastCommand() is this step's command (with its status); false when
+  ///         finite but extreme input overflowed (the last command is then unchanged)
+  [[nodiscard]] bool updatePrechecked(const AttitudeReference<T>& ref, const NavState<T>& nav, T dt_s) noexcept {
+    AUVLOS_ASSERT(configured_ && isFinite(nav) && allFinite(ref.heading_rad, ref.pitch_rad, ref.depth_m,
+                                                            ref.speed_mps, dt_s) && dt_s > T(0));
     ActuatorCommand<T> out;
     Status status = Status::kOk;
     const auto worst = [&status](Status s) noexcept { status = status == Status::kOk ? s : status; };
@@ -207,10 +221,10 @@ class Autopilot {
     // Finite inputs with extreme accepted gains can still overflow (inf - inf): never let a
     // non-finite command out, hold the last one and say so.
     if (!allFinite(out.rudder_rad, out.stern_plane_rad, out.rpm, out.pitch_cmd_rad)) {
-      return held(Status::kNonFiniteInput);
+      return false;
     }
     last_ = out;
-    return out;
+    return true;
   }
 
   [[nodiscard]] const AutopilotParams<T>& params() const noexcept { return params_; }

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "auvlos/config.hpp"
 #include "auvlos/math/angles.hpp"
 #include "auvlos/math/finite.hpp"
 #include "auvlos/math/saturation.hpp"
@@ -95,6 +96,15 @@ class AngleReferenceModel {
     if (!(dt_s > T(0))) {
       return held(Status::kInvalidParameter);
     }
+    return updatePrechecked(command_rad, dt_s);
+  }
+
+  /// The update of a caller that has checked the input itself (a controller loop that checks
+  /// its own inputs first): the same step, without the checks, the new reference returned by
+  /// reference (it is `state()`).
+  /// Precondition: command_rad and dt_s finite, dt_s > 0.
+  const AngleReference<T>& updatePrechecked(T command_rad, T dt_s) noexcept {
+    AUVLOS_ASSERT(allFinite(command_rad, dt_s) && dt_s > T(0));
     if (!placed_) {
       reset(command_rad, T(0));
     }

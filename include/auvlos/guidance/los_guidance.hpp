@@ -17,6 +17,7 @@
 /// ALOS crab estimates) carry over across a switch, since the current they compensate does.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -128,6 +129,9 @@ class LosGuidance {
       return Status::kInvalidParameter;
     }
     path_ = path;
+    for (std::size_t k = 0; k + 1 < path_.size(); ++k) {
+      angles_[k] = pathAngles(Vec3<T>(path_.position(k + 1) - path_.position(k)));
+    }
     has_path_ = true;
     reset();
     return Status::kOk;
@@ -305,7 +309,8 @@ class LosGuidance {
 
  private:
   /// Constants of one leg, computed once when it becomes active (setPath, reset, a switch)
-  /// instead of every tick (the angles cost two atan2, the rotation two sqrt).
+  /// instead of every tick (the rotation costs two sqrt; the angles, two atan2, are those
+  /// setPath computed for every leg).
   struct Leg {
     Vec3<T> start_ned{Vec3<T>::Zero()};  ///< w_k [m]
     Vec3<T> end_ned{Vec3<T>::Zero()};    ///< w_{k+1} [m]
@@ -322,12 +327,12 @@ class LosGuidance {
     leg.start_ned = path_.position(k);
     leg.end_ned = path_.position(k + 1);
     leg.delta_ned = leg.end_ned - leg.start_ned;
-    leg.angles = pathAngles(leg.delta_ned);
+    leg.angles = angles_[k];
     leg.ned_R_path = nedRotationPath(leg.delta_ned);  // from the direction: no sin/cos
     leg.length_m = leg.delta_ned.norm();
     leg.squared_length_m2 = leg.delta_ned.squaredNorm();
     if (params_.switch_rule == SwitchRule::kWheelOver && k + 2 < path_.size()) {
-      const T next_azimuth = pathAngles(Vec3<T>(path_.position(k + 2) - leg.end_ned)).azimuth_rad;
+      const T next_azimuth = angles_[k + 1].azimuth_rad;
       using std::fabs;
       const T turn = fabs(ssa(next_azimuth - leg.angles.azimuth_rad));
       leg.wheel_over_m = wheelOverDistance(turn, params_.turn_radius_m, leg.length_m);
@@ -377,6 +382,9 @@ class LosGuidance {
 
   LosParams<T> params_{};                ///< validated parameters
   WaypointPath<T, N> path_{};            ///< copied path
+  /// pi_h, pi_v of every leg k (w_k -> w_{k+1}), computed by setPath so that a switch costs no
+  /// arctangent [rad]
+  std::array<PathAngles<T>, N> angles_{};
   bool has_path_{false};                 ///< a followable path has been set
   std::size_t segment_{0};               ///< active leg k
   Leg leg_{};                            ///< constants of leg k (valid with has_path_)

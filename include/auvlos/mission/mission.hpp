@@ -310,7 +310,14 @@ class Mission {
     held_s_ = T(0);
     last_.navigation = check;
     last_.source = source_;
-    last_.command = control_.update(last_.reference, check.nav, elapsed_s);
+    // The sample is finite (the navigation check holds any other), so is the reference
+    // (guidance checks its output) and dt was checked above: the autopilot's own input
+    // checks would only repeat these.
+    const bool commanded = control_.updatePrechecked(last_.reference, check.nav, elapsed_s);
+    last_.command = control_.lastCommand();
+    if (!commanded) {
+      last_.command.status = Status::kNonFiniteInput;  // overflowed: the last command, held
+    }
     last_.status = isValid(last_.command.status) ? last_.guidance.status : last_.command.status;
     return Status::kOk;
   }

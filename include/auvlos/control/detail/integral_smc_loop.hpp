@@ -68,7 +68,7 @@ class IntegralSmcLoop {
     if (!reference_.isPlaced()) {
       reference_.reset(angle_rad, rate_radps);
     }
-    const AngleReference<T> ref = reference_.update(command_rad, dt_s);
+    const AngleReference<T>& ref = reference_.updatePrechecked(command_rad, dt_s);  // checked above
     const T lambda = gains_.lambda_radps;
     const T e = ssa(angle_rad - ref.angle_rad);
     const T e_dot = rate_radps - ref.rate_radps;
