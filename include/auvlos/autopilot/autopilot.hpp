@@ -178,7 +178,9 @@ class Autopilot {
   /// The step of a caller that has checked the input itself (the Mission: its navigation
   /// check passes on finite samples only, its guidance output is finite, it refuses a bad
   /// dt): the same step as `update`, without its input checks, the new command left in
-  /// `lastCommand()` instead of copied out.
+  /// `lastCommand()` instead of copied out. The SMC and speed stages are given only inputs
+  /// checked here (or the depth hold's output, finite by its invariant), so their own checks
+  /// are skipped as well.
   /// Precondition: configured (setParams succeeded), nav and ref finite, dt_s finite and > 0.
   /// @return true when lastCommand() is this step's command (with its status); false when
   ///         finite but extreme input overflowed (the last command is then unchanged)
@@ -195,7 +197,7 @@ class Autopilot {
       out.rudder_saturated = h.saturated;
       worst(h.status);
     } else {
-      const auto h = heading_smc_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
+      const auto h = heading_smc_.updatePrechecked(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
       out.rudder_rad = h.rudder_rad;
       out.rudder_saturated = h.saturated;
       worst(h.status);
@@ -207,12 +209,12 @@ class Autopilot {
       out.pitch_cmd_rad = d.pitch_cmd_rad;
       worst(d.status);
     }
-    const auto q = pitch_.update(out.pitch_cmd_rad, nav.pitch_rad, nav.pitch_rate_radps, dt_s);
+    const auto q = pitch_.updatePrechecked(out.pitch_cmd_rad, nav.pitch_rad, nav.pitch_rate_radps, dt_s);
     out.stern_plane_rad = q.stern_plane_rad;
     out.stern_plane_saturated = q.saturated;
     worst(q.status);
 
-    const auto u = speed_.update(ref.speed_mps, nav.surge_mps, dt_s);
+    const auto u = speed_.updatePrechecked(ref.speed_mps, nav.surge_mps, dt_s);
     out.rpm = u.rpm;
     out.rpm_saturated = u.saturated;
     worst(u.status);

@@ -74,17 +74,13 @@ class HeadingSmc {
   /// @param yaw_rate_radps measured yaw rate r [rad/s]
   /// @param dt_s time since the last step, > 0 [s]
   Output update(T heading_cmd_rad, T heading_rad, T yaw_rate_radps, T dt_s) noexcept {
-    const detail::IntegralSmcStep<T> step = loop_.update(heading_cmd_rad, heading_rad, yaw_rate_radps, T(0), dt_s);
-    Output o;
-    o.rudder_rad = step.command;
-    o.unsaturated_rudder_rad = step.unsaturated_command;
-    o.saturated = step.saturated;
-    o.sliding_radps = step.sliding_radps;
-    o.heading_error_rad = step.error_rad;
-    o.heading_error_integral_rad_s = step.error_integral_rad_s;
-    o.reference = step.reference;
-    o.status = step.status;
-    return o;
+    return toOutput(loop_.update(heading_cmd_rad, heading_rad, yaw_rate_radps, T(0), dt_s));
+  }
+
+  /// The same step for a caller that has checked the input itself (the Autopilot).
+  /// Precondition: every argument finite, dt_s > 0.
+  Output updatePrechecked(T heading_cmd_rad, T heading_rad, T yaw_rate_radps, T dt_s) noexcept {
+    return toOutput(loop_.updatePrechecked(heading_cmd_rad, heading_rad, yaw_rate_radps, T(0), dt_s));
   }
 
   /// Clear the integral and the reference (restarts at the next measured heading).
@@ -97,6 +93,19 @@ class HeadingSmc {
   }
 
  private:
+  static Output toOutput(const detail::IntegralSmcStep<T>& step) noexcept {
+    Output o;
+    o.rudder_rad = step.command;
+    o.unsaturated_rudder_rad = step.unsaturated_command;
+    o.saturated = step.saturated;
+    o.sliding_radps = step.sliding_radps;
+    o.heading_error_rad = step.error_rad;
+    o.heading_error_integral_rad_s = step.error_integral_rad_s;
+    o.reference = step.reference;
+    o.status = step.status;
+    return o;
+  }
+
   Params params_{};                    ///< applied parameters
   detail::IntegralSmcLoop<T> loop_;    ///< reference, integral, law
 };

@@ -77,18 +77,14 @@ class PitchSmc {
   /// @param dt_s > 0 [s]
   Output update(T pitch_cmd_rad, T pitch_rad, T pitch_rate_radps, T dt_s) noexcept {
     const T disturbance = isFinite(pitch_rad) ? restoringDisturbance(params_, pitch_rad) : pitch_rad;
-    const detail::IntegralSmcStep<T> step =
-        loop_.update(pitch_cmd_rad, pitch_rad, pitch_rate_radps, disturbance, dt_s);
-    Output o;
-    o.stern_plane_rad = -step.command;
-    o.unsaturated_stern_plane_rad = -step.unsaturated_command;
-    o.saturated = step.saturated;
-    o.sliding_radps = step.sliding_radps;
-    o.pitch_error_rad = step.error_rad;
-    o.pitch_error_integral_rad_s = step.error_integral_rad_s;
-    o.reference = step.reference;
-    o.status = step.status;
-    return o;
+    return toOutput(loop_.update(pitch_cmd_rad, pitch_rad, pitch_rate_radps, disturbance, dt_s));
+  }
+
+  /// The same step for a caller that has checked the input itself (the Autopilot).
+  /// Precondition: every argument finite, dt_s > 0.
+  Output updatePrechecked(T pitch_cmd_rad, T pitch_rad, T pitch_rate_radps, T dt_s) noexcept {
+    return toOutput(loop_.updatePrechecked(pitch_cmd_rad, pitch_rad, pitch_rate_radps,
+                                           restoringDisturbance(params_, pitch_rad), dt_s));
   }
 
   /// Clear the integral and the reference.
@@ -107,6 +103,20 @@ class PitchSmc {
   }
 
  private:
+  /// The loop's step in the stern plane's sense (> 0 nose down).
+  static Output toOutput(const detail::IntegralSmcStep<T>& step) noexcept {
+    Output o;
+    o.stern_plane_rad = -step.command;
+    o.unsaturated_stern_plane_rad = -step.unsaturated_command;
+    o.saturated = step.saturated;
+    o.sliding_radps = step.sliding_radps;
+    o.pitch_error_rad = step.error_rad;
+    o.pitch_error_integral_rad_s = step.error_integral_rad_s;
+    o.reference = step.reference;
+    o.status = step.status;
+    return o;
+  }
+
   Params params_{};                    ///< applied parameters
   detail::IntegralSmcLoop<T> loop_;    ///< reference, integral, law
 };

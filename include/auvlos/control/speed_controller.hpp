@@ -11,6 +11,7 @@
 /// within 2.2 rpm. The feedback gains are defaults to be tuned against the plant.
 #pragma once
 
+#include "auvlos/config.hpp"
 #include "auvlos/control/anti_windup.hpp"
 #include "auvlos/math/finite.hpp"
 #include "auvlos/math/saturation.hpp"
@@ -72,6 +73,13 @@ class SpeedController {
     if (!(dt_s > T(0))) {
       return held(Status::kInvalidParameter);
     }
+    return updatePrechecked(speed_cmd_mps, speed_mps, dt_s);
+  }
+
+  /// The same step for a caller that has checked the input itself (the Autopilot).
+  /// Precondition: every argument finite, dt_s > 0.
+  Output updatePrechecked(T speed_cmd_mps, T speed_mps, T dt_s) noexcept {
+    AUVLOS_ASSERT(allFinite(speed_cmd_mps, speed_mps, dt_s) && dt_s > T(0));
     const Params& p = params_;
     const T e = speed_cmd_mps - speed_mps;
     const T ff = speedFeedforwardRpm(speed_cmd_mps, p.feedforward_slope_rpm_per_mps, p.feedforward_offset_rpm);

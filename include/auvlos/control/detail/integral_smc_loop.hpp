@@ -4,6 +4,7 @@
 /// Users include `heading_smc.hpp` or `pitch_smc.hpp`, not this file.
 #pragma once
 
+#include "auvlos/config.hpp"
 #include "auvlos/control/anti_windup.hpp"
 #include "auvlos/control/reference_model.hpp"
 #include "auvlos/control/smc_law.hpp"
@@ -65,10 +66,19 @@ class IntegralSmcLoop {
     if (!(dt_s > T(0))) {
       return held(Status::kInvalidParameter);
     }
+    return updatePrechecked(command_rad, angle_rad, rate_radps, disturbance_radps, dt_s);
+  }
+
+  /// The same step for a caller that has checked the input (the Autopilot has), returned by
+  /// reference (the step is kept as the one a later bad input holds).
+  /// Precondition: every argument finite, dt_s > 0.
+  const IntegralSmcStep<T>& updatePrechecked(T command_rad, T angle_rad, T rate_radps, T disturbance_radps,
+                                             T dt_s) noexcept {
+    AUVLOS_ASSERT(allFinite(command_rad, angle_rad, rate_radps, disturbance_radps, dt_s) && dt_s > T(0));
     if (!reference_.isPlaced()) {
       reference_.reset(angle_rad, rate_radps);
     }
-    const AngleReference<T>& ref = reference_.updatePrechecked(command_rad, dt_s);  // checked above
+    const AngleReference<T>& ref = reference_.updatePrechecked(command_rad, dt_s);
     const T lambda = gains_.lambda_radps;
     const T e = ssa(angle_rad - ref.angle_rad);
     const T e_dot = rate_radps - ref.rate_radps;
