@@ -52,7 +52,7 @@ class AngleReferenceModel {
   /// Default parameters, not placed. No work is done.
   AngleReferenceModel() noexcept = default;
   /// Parameters known to be valid (a controller's compile-time defaults); stored, not checked.
-  explicit AngleReferenceModel(const Params& valid) noexcept : params_(valid) {}
+  explicit AngleReferenceModel(const Params& valid) noexcept : params_(valid), law_(lawConstants(valid)) {}
 
   /// Validate and apply parameters; on error nothing changes.
   /// @return kOk or kInvalidParameter (any value non-finite or not > 0)
@@ -63,6 +63,7 @@ class AngleReferenceModel {
       return Status::kInvalidParameter;
     }
     params_ = p;
+    law_ = lawConstants(p);
     step_ = StepConstants{};  // the sub-steps depend on ω: recomputed at the next update
     out_.rate_radps = saturate(out_.rate_radps, params_.rate_limit_radps);
     return Status::kOk;
@@ -133,11 +134,21 @@ class AngleReferenceModel {
   /// Limited acceleration of the filter, ẍ = clamp(ω² e − 2ζω ẋ, ±a_max) [rad/s²].
   /// @param error_rad ssa(x_cmd − x_ref) [rad]; @param rate_radps ẋ_ref [rad/s]
   [[nodiscard]] T referenceAccel(T error_rad, T rate_radps) const noexcept {
-    const T w = params_.natural_frequency_radps;
-    return saturate(w * w * error_rad - T(2) * params_.damping_ratio * w * rate_radps, params_.accel_limit_radps2);
+    return saturate(law_.stiffness_1ps2 * error_rad - law_.damping_1ps * rate_radps, params_.accel_limit_radps2);
   }
 
  private:
+  /// The filter's products of its parameters, formed when they are set (setParams, not every sub-step).
+  struct LawConstants {
+    T stiffness_1ps2{T(0)};  ///< ω² [1/s²]
+    T damping_1ps{T(0)};     ///< 2ζω [1/s]
+  };
+
+  static LawConstants lawConstants(const Params& p) noexcept {
+    const T w = p.natural_frequency_radps;
+    return LawConstants{w * w, T(2) * p.damping_ratio * w};
+  }
+
   /// What an update's step size dt fixes: the sub-steps and the divisions by dt.
   struct StepConstants {
     T dt_s{T(0)};              ///< the step these are for (0: none yet) [s]
@@ -166,6 +177,7 @@ class AngleReferenceModel {
   }
 
   Params params_{};             ///< validated parameters
+  LawConstants law_{lawConstants(params_)};  ///< ω², 2ζω of params_
   StepConstants step_{};        ///< constants of the last step size
   AngleReference<T> out_{};     ///< current reference [rad, rad/s, rad/s²]
   bool placed_{false};          ///< true once the reference has a starting state

@@ -59,7 +59,8 @@ class SpeedController {
       return Status::kInvalidParameter;
     }
     params_ = p;
-    integral_m_ = saturate(integral_m_, integralLimit());
+    integral_limit_m_ = integralLimit(p);
+    integral_m_ = saturate(integral_m_, integral_limit_m_);
     return Status::kOk;
   }
   [[nodiscard]] const Params& params() const noexcept { return params_; }
@@ -84,7 +85,7 @@ class SpeedController {
     const T e = speed_cmd_mps - speed_mps;
     const T ff = speedFeedforwardRpm(speed_cmd_mps, p.feedforward_slope_rpm_per_mps, p.feedforward_offset_rpm);
     const T n_raw = ff + p.kp_rpm_per_mps * e + p.ki_rpm_per_m * integral_m_;
-    integral_m_ = integrateWithAntiWindup(integral_m_, e, dt_s, n_raw, p.rpm_limit, p.ki_rpm_per_m, integralLimit());
+    integral_m_ = integrateWithAntiWindup(integral_m_, e, dt_s, n_raw, p.rpm_limit, p.ki_rpm_per_m, integral_limit_m_);
     Output o;
     o.rpm = saturate(n_raw, p.rpm_limit);
     o.unsaturated_rpm = n_raw;
@@ -105,8 +106,8 @@ class SpeedController {
 
  private:
   /// |∫e| bound: the integral term alone reaches at most the limit [m].
-  T integralLimit() const noexcept {
-    return params_.ki_rpm_per_m > T(0) ? params_.rpm_limit / params_.ki_rpm_per_m : T(0);
+  static T integralLimit(const Params& p) noexcept {
+    return p.ki_rpm_per_m > T(0) ? p.rpm_limit / p.ki_rpm_per_m : T(0);
   }
   Output held(Status s) const noexcept {
     Output o = last_;
@@ -115,6 +116,7 @@ class SpeedController {
   }
 
   Params params_{};       ///< validated parameters
+  T integral_limit_m_{integralLimit(params_)};  ///< bound on |∫e| of params_, set with them [m]
   T integral_m_{T(0)};    ///< ∫(u_d − u) dt [m]
   Output last_{};         ///< last valid output (held on bad input)
 };

@@ -24,9 +24,15 @@ bool isFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
 }
 
 /// True when every argument is finite.
+/// Arguments of one floating-point type are tested together: x - x is 0 for a finite x and
+/// NaN for an infinite or NaN one, and a sum holding a NaN is NaN, so one sum and one compare
+/// test them all (no compare and branch per value; the core's tick checks a dozen values at
+/// a time). Other argument lists are tested one by one.
 template <class T, class... Rest>
 bool allFinite(T first, Rest... rest) noexcept {
-  if constexpr (sizeof...(rest) == 0) {
+  if constexpr (std::is_floating_point<T>::value && std::conjunction<std::is_same<T, Rest>...>::value) {
+    return ((first - first) + ... + (rest - rest)) == T(0);
+  } else if constexpr (sizeof...(rest) == 0) {
     return isFinite(first);
   } else {
     return isFinite(first) && allFinite(rest...);

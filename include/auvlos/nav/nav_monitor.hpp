@@ -127,42 +127,29 @@ class NavMonitor {
   /// @param sample the navigation state as delivered
   /// @param dt_s time since the previous sample, > 0 [s] (ignored for the first one)
   NavCheck<T> update(const NavState<T>& sample, T dt_s) noexcept {
-    NavCheck<T> out;
-    out.fix_age_s = fix_age_s_;
+    // Each outcome is built in its return statement (no default-filled check overwritten).
+    const T age_s = fix_age_s_;
     if (!isFinite(sample) || !isFinite(dt_s)) {
-      out.nav = last_good_;
-      out.health = NavHealth::kNonFinite;
-      out.action = NavAction::kHold;
-      out.status = Status::kNonFiniteInput;
-      return out;
+      return NavCheck<T>{NavHealth::kNonFinite, NavAction::kHold, last_good_, age_s, Status::kNonFiniteInput};
     }
     if (!has_fix_) {
       accept(sample);
-      out.nav = sample;
-      out.status = Status::kOk;
-      return out;
+      return NavCheck<T>{NavHealth::kOk, NavAction::kUse, sample, age_s, Status::kOk};
     }
     if (!(dt_s > T(0))) {
-      out.nav = last_good_;
-      out.action = NavAction::kHold;
-      out.status = Status::kInvalidParameter;
-      return out;
+      return NavCheck<T>{NavHealth::kOk, NavAction::kHold, last_good_, age_s, Status::kInvalidParameter};
     }
-    out.status = Status::kOk;
     fix_age_s_ += dt_s;
     const Vec3<T>& p = sample.pos_ned;
 
     if ((p - last_fix_).norm() <= params_.still_tolerance_m && absolute(sample.surge_mps) >= params_.min_moving_speed_mps) {
       // No new fix while moving: dropped or frozen updates.
-      out.health = fix_age_s_ > params_.stale_time_s ? NavHealth::kStale : NavHealth::kOk;
-      return deadReckoned(sample, dt_s, out);
+      return deadReckoned(sample, dt_s, fix_age_s_ > params_.stale_time_s ? NavHealth::kStale : NavHealth::kOk);
     }
     const T reach_m = params_.max_speed_mps * fix_age_s_ + params_.jump_margin_m;
     if ((p - accepted_).norm() <= reach_m) {
       accept(sample);
-      out.nav = sample;
-      out.fix_age_s = T(0);
-      return out;
+      return NavCheck<T>{NavHealth::kOk, NavAction::kUse, sample, T(0), Status::kOk};
     }
     // A jump: track the candidate; accept it once it has been consistent for long enough.
     const bool consistent =
@@ -172,13 +159,9 @@ class NavMonitor {
     last_fix_ = p;
     if (candidate_count_ >= params_.confirm_samples) {
       accept(sample);
-      out.nav = sample;
-      out.fix_age_s = T(0);
-      out.health = NavHealth::kJumpAccepted;
-      return out;
+      return NavCheck<T>{NavHealth::kJumpAccepted, NavAction::kUse, sample, T(0), Status::kOk};
     }
-    out.health = NavHealth::kJump;
-    return deadReckoned(sample, dt_s, out);
+    return deadReckoned(sample, dt_s, NavHealth::kJump);
   }
 
   [[nodiscard]] const NavMonitorParams<T>& params() const noexcept { return params_; }
@@ -207,12 +190,10 @@ class NavMonitor {
   /// The sample with its position dead-reckoned one step further. Only the ticks that feed
   /// the dead-reckoned position advance it (its sine and cosine are the costliest part of a
   /// check): a tick that accepts its fix restarts it there, so a step taken then is discarded.
-  NavCheck<T> deadReckoned(const NavState<T>& sample, T dt_s, NavCheck<T>& out) noexcept {
+  NavCheck<T> deadReckoned(const NavState<T>& sample, T dt_s, NavHealth health) noexcept {
     dead_reckoned_ += deadReckoningStep(sample, dt_s);
-    out.nav = sample;
+    NavCheck<T> out{health, NavAction::kDeadReckon, sample, fix_age_s_, Status::kOk};
     out.nav.pos_ned = dead_reckoned_;
-    out.action = NavAction::kDeadReckon;
-    out.fix_age_s = fix_age_s_;
     last_good_ = out.nav;
     return out;
   }

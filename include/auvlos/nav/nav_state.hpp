@@ -27,8 +27,8 @@ struct NavState {
 /// True when every field of a navigation state is finite.
 template <class T>
 bool isFinite(const NavState<T>& nav) noexcept {
-  return isFinite(nav.pos_ned) && allFinite(nav.roll_rad, nav.pitch_rad, nav.heading_rad, nav.surge_mps,
-                                            nav.sway_mps, nav.pitch_rate_radps, nav.yaw_rate_radps);
+  return allFinite(nav.pos_ned.x(), nav.pos_ned.y(), nav.pos_ned.z(), nav.roll_rad, nav.pitch_rad, nav.heading_rad,
+                   nav.surge_mps, nav.sway_mps, nav.pitch_rate_radps, nav.yaw_rate_radps);
 }
 
 }  // namespace auvlos
