@@ -76,7 +76,7 @@ def firmware_table(fw):
         row("`-fstack-usage`: largest frame in the core (`Mission::setParams`)", "stack_static_max_frame_bytes", " B"),
         row("painted stack high-water of one tick, libm included", "tick_stack_painted_bytes", " B", "≤ 1 KiB"),
         row("instructions per tick, worst row (a row that switches legs)", "tick_instructions_max", "", "≤ 2000"),
-        row("instructions per tick, mean of rows", "tick_instructions_mean"),
+        row("instructions per tick, mean of rows", "tick_instructions_mean", "", "≤ 1500"),
     ])
 
 
@@ -85,14 +85,15 @@ def firmware_summary(fw):
 
     def verdict(ok, yes, no):
         return yes if ok else no
-    mean_ok = m4["tick_instructions_mean"] <= 2000
+    mean_ok = m4["tick_instructions_mean"] <= 1500
     max_ok = m4["tick_instructions_max"] <= 2000
     return "\n".join([
         "| figure | M4F float | M7 double | goal (M4) |",
         "|---|---|---|---|",
         f"| instructions per tick, mean / worst row (libm included) | {m4['tick_instructions_mean']} / "
-        f"{m4['tick_instructions_max']} | {m7['tick_instructions_mean']} / {m7['tick_instructions_max']} | ≤ 2000: "
-        f"mean {verdict(mean_ok, 'met', 'not met')}, worst row (a leg switch) {verdict(max_ok, 'met', 'not')} |",
+        f"{m4['tick_instructions_max']} | {m7['tick_instructions_mean']} / {m7['tick_instructions_max']} | mean ≤ 1500, "
+        f"every row ≤ 2000: mean {verdict(mean_ok, 'met', 'not met')}, worst row (a leg switch) "
+        f"{verdict(max_ok, 'met', 'not')} |",
         f"| stack of one tick (painted high-water, libm included) | {m4['tick_stack_painted_bytes']} B | "
         f"{m7['tick_stack_painted_bytes']} B | ≤ 1 KiB: {verdict(m4['tick_stack_painted_bytes'] <= 1024, 'met', 'not met')} |",
         f"| core `.text` (the whole `Mission`, LQR design and depth hold included) | {m4['core_text_bytes']} B | "

@@ -13,8 +13,9 @@
 /// divided by its iterations (alloc_counter.cpp counts them).
 ///
 /// Floors: `Floor/LOS/*` times the libm work a LOS update cannot avoid (two atan2 and one
-/// sqrt), `Floor/Tick/*` that of the full tick (those, and the sine and cosine of heading and
-/// pitch that the navigation check's dead reckoning needs), as a dependent loop (each call
+/// sqrt), `Floor/Tick/*` that of the full tick (those, and the sine of pitch in the pitch
+/// SMC's restoring term; the navigation check's dead reckoning takes the sine and cosine of
+/// heading and pitch only on the ticks that dead-reckon), as a dependent loop (each call
 /// waits for the last one's result), so it is a lower bound. `LOS/*` and `FullTick/*` measure
 /// their floor in the same process (CPU time, best of three loops) and report `x_floor`:
 /// their own CPU time per update divided by it.
@@ -77,18 +78,13 @@ enum class Floor : std::uint8_t { kLos, kTick };
 template <class T, Floor kind>
 T floorStep(T a) noexcept {
   using std::atan2;
-  using std::cos;
   using std::sin;
   using std::sqrt;
   const T heading = atan2(a, T(15));            // horizontal LOS angle
   const T pitch = atan2(heading + a, T(15));    // vertical LOS angle
   T next = sqrt(T(4) + heading * heading + pitch * pitch);  // the track error
   if constexpr (kind == Floor::kTick) {
-    const T cp = cos(pitch + T(1e-3) * next);  // dead reckoning: cos/sin of pitch and heading
-    const T sp = sin(pitch + T(1e-3) * next);
-    const T ch = cos(heading + T(1e-3) * cp);
-    const T sh = sin(heading + T(1e-3) * sp);
-    next += T(1e-3) * (cp * ch + sp * sh);
+    next += T(1e-3) * sin(pitch + T(1e-3) * next);  // the pitch SMC's restoring term
   }
   return next;
 }

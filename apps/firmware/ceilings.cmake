@@ -21,6 +21,11 @@
 # 776 / 1304 B; ceilings set about 4 % above. The largest frame, Mission::setParams (set-up
 # time, not the tick: it holds a candidate copy of every stage's parameters and constants,
 # now with the wheel-over and SMC constants), is 1128 / 2112 B: raised to 1180 / 2200 B.
+# The tick's copies and repeated checks removed (the navigation check dead-reckons only when
+# it feeds the dead-reckoned position, outputs built in place, one finiteness check of the
+# sample for every stage, the legs' angles at setPath, allFinite by one sum): M4 / M7 tick
+# mean 1468 / 1581 and worst 1898 / 2109 instructions, painted stack 556 / 960 B; those
+# ceilings lowered to about 4 % above.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_core_text_bytes 32450)
@@ -28,9 +33,9 @@ set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 80)
 set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 1180)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 810)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2980)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2450)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 580)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 1975)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1525)
 
 # Cortex-M7, double core
 set(AUVLOS_FW_CEILING_m7_core_text_bytes 34950)
@@ -38,6 +43,6 @@ set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 48)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 2200)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1360)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3510)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2810)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1000)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 2195)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1645)

@@ -84,3 +84,29 @@ TEST_CASE("finite checks catch NaN and infinity in scalars and vectors", "[math]
   CHECK(auvlos::isFinite(Eigen::Vector3d(1, 2, 3)));
   CHECK_FALSE(auvlos::isFinite(Eigen::Vector3d(1, inf, 3)));
 }
+
+TEMPLATE_TEST_CASE("allFinite finds one non-finite value at any position, whatever the magnitudes", "[math][finite]",
+                   float, double) {
+  using T = TestType;
+  using L = std::numeric_limits<T>;
+  // Finite extremes: the largest value, the smallest normal and subnormal, signed zeros.
+  const T finite[] = {L::max(), -L::max(), L::min(), L::denorm_min(), T(0), -T(0), T(1)};
+  const T bad[] = {L::quiet_NaN(), L::infinity(), -L::infinity()};
+  CHECK(auvlos::allFinite(finite[0], finite[1], finite[2], finite[3], finite[4], finite[5], finite[6]));
+  for (const T b : bad) {
+    for (int pos = 0; pos < 7; ++pos) {
+      T v[7];
+      for (int i = 0; i < 7; ++i) {
+        v[i] = i == pos ? b : finite[i];
+      }
+      CHECK_FALSE(auvlos::allFinite(v[0], v[1], v[2], v[3], v[4], v[5], v[6]));
+    }
+    CHECK_FALSE(auvlos::allFinite(b));
+    CHECK_FALSE(auvlos::allFinite(L::max(), b));
+    // An infinity of each sign together must not cancel.
+    CHECK_FALSE(auvlos::allFinite(L::infinity(), -L::infinity()));
+  }
+  // Mixed argument types are tested one by one.
+  CHECK(auvlos::allFinite(T(1), 2.0, 3.0f));
+  CHECK_FALSE(auvlos::allFinite(T(1), std::numeric_limits<double>::infinity(), 3.0f));
+}

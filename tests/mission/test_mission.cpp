@@ -126,3 +126,69 @@ TEMPLATE_TEST_CASE("the mission reports bad input and holds a finite command", "
   CHECK(follower.setParams(invalid) == Status::kInvalidParameter);
   CHECK(follower.update(nav, T(0.05)).status == Status::kOk);  // still flying on the old set
 }
+
+TEMPLATE_TEST_CASE("the mission's tick equals its stages' checked updates chained by hand", "[mission][stages]",
+                   float, double) {
+  // The Mission calls its stages without repeating their input checks (updatePrechecked);
+  // that must be the same arithmetic as their public, checked updates.
+  using T = TestType;
+  auvlos::MissionParams<T> p;
+  p.guidance.lookahead_h_m = T(15);
+  p.guidance.lookahead_v_m = T(15);
+  p.guidance.horizontal.law = auvlos::LosLaw::kAdaptive;
+  p.guidance.vertical.law = auvlos::LosLaw::kIntegral;
+  auvlos::Mission<T, 8> mission;
+  REQUIRE(mission.setParams(p) == Status::kOk);
+  REQUIRE(mission.setPath(threeLegs<T>()) == Status::kOk);
+  auvlos::NavMonitor<T> nav_check;
+  auvlos::LosGuidance<T, 8> los;
+  auvlos::Autopilot<T> control;
+  REQUIRE(nav_check.setParams(p.navigation) == Status::kOk);
+  REQUIRE(los.setParams(p.guidance) == Status::kOk);
+  REQUIRE(los.setPath(threeLegs<T>()) == Status::kOk);
+  REQUIRE(control.setParams(p.control) == Status::kOk);
+
+  test_vehicle::Vehicle<T> v;
+  v.nav.pos_ned = auvlos::Vec3<T>(0, -20, 5);
+  v.nav.surge_mps = T(1.3);
+  const T dt = T(0.05);
+  auvlos::NavState<T> frozen = v.nav;
+  int compared = 0;
+  for (int i = 0; i < 8000; ++i) {
+    // Every 500 ticks the position freezes for 30 ticks: the navigation check dead-reckons.
+    auvlos::NavState<T> sample = v.nav;
+    if (i % 500 >= 470) {
+      sample.pos_ned = frozen.pos_ned;
+    } else {
+      frozen = v.nav;
+    }
+    const auvlos::MissionOutput<T> out = mission.update(sample, dt);
+    const auvlos::NavCheck<T> check = nav_check.update(sample, dt);
+    const auvlos::LosOutput<T> g = los.update(check.nav.pos_ned, dt);
+    auvlos::AttitudeReference<T> ref;
+    ref.heading_rad = g.heading_rad;
+    ref.pitch_rad = g.pitch_rad;
+    ref.speed_mps = g.speed_mps;
+    ref.depth_m = out.reference.depth_m;
+    const auvlos::ActuatorCommand<T> c = control.update(ref, check.nav, dt);
+    REQUIRE(out.navigation.action == check.action);
+    REQUIRE(out.navigation.nav.pos_ned == check.nav.pos_ned);
+    REQUIRE(out.guidance.heading_rad == g.heading_rad);
+    REQUIRE(out.guidance.pitch_rad == g.pitch_rad);
+    REQUIRE(out.guidance.lyapunov_rate == g.lyapunov_rate);
+    REQUIRE(out.guidance.beta_hat_rad == g.beta_hat_rad);
+    REQUIRE(out.guidance.integral_v_s == g.integral_v_s);
+    REQUIRE(out.guidance.segment == g.segment);
+    REQUIRE(out.guidance.status == g.status);
+    REQUIRE(out.command.rudder_rad == c.rudder_rad);
+    REQUIRE(out.command.stern_plane_rad == c.stern_plane_rad);
+    REQUIRE(out.command.rpm == c.rpm);
+    REQUIRE(out.command.status == c.status);
+    ++compared;
+    if (g.finished) {
+      break;
+    }
+    v.step(out.command, dt);
+  }
+  CHECK(compared > 1000);
+}
