@@ -31,7 +31,8 @@ bool isFinite(const Eigen::MatrixBase<Derived>& m) noexcept {
 template <class T, class... Rest>
 bool allFinite(T first, Rest... rest) noexcept {
   if constexpr (std::is_floating_point<T>::value && std::conjunction<std::is_same<T, Rest>...>::value) {
-    return ((first - first) + ... + (rest - rest)) == T(0);
+    // x - x is the test, not a redundant expression (0 x would cost a register for the 0).
+    return ((first - first) + ... + (rest - rest)) == T(0);  // NOLINT(misc-redundant-expression)
   } else if constexpr (sizeof...(rest) == 0) {
     return isFinite(first);
   } else {
