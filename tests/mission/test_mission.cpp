@@ -129,8 +129,10 @@ TEMPLATE_TEST_CASE("the mission reports bad input and holds a finite command", "
 
 TEMPLATE_TEST_CASE("the mission's tick equals its stages' checked updates chained by hand", "[mission][stages]",
                    float, double) {
-  // The Mission calls its stages without repeating their input checks (updatePrechecked);
-  // that must be the same arithmetic as their public, checked updates.
+  // The Mission calls its stages without repeating their input checks (updatePrechecked, down
+  // to the SMC and speed loops); that must be the same arithmetic as their public, checked
+  // updates: here the navigation check, LOS and the autopilot's SMC pitch path (heading SMC,
+  // pitch SMC, speed loop) chained by hand.
   using T = TestType;
   auvlos::MissionParams<T> p;
   p.guidance.lookahead_h_m = T(15);
@@ -142,11 +144,17 @@ TEMPLATE_TEST_CASE("the mission's tick equals its stages' checked updates chaine
   REQUIRE(mission.setPath(threeLegs<T>()) == Status::kOk);
   auvlos::NavMonitor<T> nav_check;
   auvlos::LosGuidance<T, 8> los;
-  auvlos::Autopilot<T> control;
+  auvlos::HeadingSmc<T> heading;
+  auvlos::PitchSmc<T> pitch;
+  auvlos::SpeedController<T> speed;
   REQUIRE(nav_check.setParams(p.navigation) == Status::kOk);
   REQUIRE(los.setParams(p.guidance) == Status::kOk);
   REQUIRE(los.setPath(threeLegs<T>()) == Status::kOk);
-  REQUIRE(control.setParams(p.control) == Status::kOk);
+  REQUIRE(p.control.heading_law == auvlos::HeadingLaw::kSmc);
+  REQUIRE(p.control.vertical == auvlos::VerticalControl::kPitch);
+  REQUIRE(heading.setParams(p.control.heading_smc) == Status::kOk);
+  REQUIRE(pitch.setParams(p.control.pitch) == Status::kOk);
+  REQUIRE(speed.setParams(p.control.speed) == Status::kOk);
 
   test_vehicle::Vehicle<T> v;
   v.nav.pos_ned = auvlos::Vec3<T>(0, -20, 5);
@@ -165,12 +173,10 @@ TEMPLATE_TEST_CASE("the mission's tick equals its stages' checked updates chaine
     const auvlos::MissionOutput<T> out = mission.update(sample, dt);
     const auvlos::NavCheck<T> check = nav_check.update(sample, dt);
     const auvlos::LosOutput<T> g = los.update(check.nav.pos_ned, dt);
-    auvlos::AttitudeReference<T> ref;
-    ref.heading_rad = g.heading_rad;
-    ref.pitch_rad = g.pitch_rad;
-    ref.speed_mps = g.speed_mps;
-    ref.depth_m = out.reference.depth_m;
-    const auvlos::ActuatorCommand<T> c = control.update(ref, check.nav, dt);
+    const auvlos::NavState<T>& n = check.nav;
+    const auto h = heading.update(g.heading_rad, n.heading_rad, n.yaw_rate_radps, dt);
+    const auto q = pitch.update(g.pitch_rad, n.pitch_rad, n.pitch_rate_radps, dt);
+    const auto u = speed.update(g.speed_mps, n.surge_mps, dt);
     REQUIRE(out.navigation.action == check.action);
     REQUIRE(out.navigation.nav.pos_ned == check.nav.pos_ned);
     REQUIRE(out.guidance.heading_rad == g.heading_rad);
@@ -180,10 +186,11 @@ TEMPLATE_TEST_CASE("the mission's tick equals its stages' checked updates chaine
     REQUIRE(out.guidance.integral_v_s == g.integral_v_s);
     REQUIRE(out.guidance.segment == g.segment);
     REQUIRE(out.guidance.status == g.status);
-    REQUIRE(out.command.rudder_rad == c.rudder_rad);
-    REQUIRE(out.command.stern_plane_rad == c.stern_plane_rad);
-    REQUIRE(out.command.rpm == c.rpm);
-    REQUIRE(out.command.status == c.status);
+    REQUIRE(out.command.rudder_rad == h.rudder_rad);
+    REQUIRE(out.command.stern_plane_rad == q.stern_plane_rad);
+    REQUIRE(out.command.rpm == u.rpm);
+    REQUIRE(out.command.rudder_saturated == h.saturated);
+    REQUIRE(out.command.status == Status::kOk);
     ++compared;
     if (g.finished) {
       break;
