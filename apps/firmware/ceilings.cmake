@@ -37,6 +37,11 @@
 # 16 / 24 B (it no longer inlines the held copy). Ceilings about 4 % above (frames: the next
 # multiple of 8),
 # but the M4 min core's at its goal, 16 KiB (4 % above would allow passing it).
+# The tick's copies and repeated checks removed (the navigation check dead-reckons only when
+# it feeds the dead-reckoned position, outputs built in place, one finiteness check of the
+# sample for every stage, the legs' angles at setPath, allFinite by one sum): M4 / M7 tick
+# mean 1468 / 1581 and worst 1898 / 2109 instructions, painted stack 556 / 960 B; those
+# ceilings lowered to about 4 % above.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, min core .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 16384)
@@ -47,9 +52,9 @@ set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 24)
 set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 384)
-set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 785)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 2750)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 2235)
+set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 580)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 1975)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1525)
 
 # Cortex-M7, double core
 set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17750)
@@ -60,6 +65,6 @@ set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 32)
 set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 685)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1350)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 3270)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 2580)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1000)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 2195)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1645)

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 
+#include "auvlos/config.hpp"
 #include "auvlos/control/depth_hold.hpp"
 #include "auvlos/control/heading_smc.hpp"
 #include "auvlos/control/lqr_heading.hpp"
@@ -196,6 +197,21 @@ class Autopilot {
     if (!(dt_s > T(0))) {
       return held(Status::kInvalidParameter);
     }
+    return updatePrechecked(ref, nav, dt_s) ? last_ : held(Status::kNonFiniteInput);
+  }
+
+  /// The step of a caller that has checked the input itself (the Mission: its navigation
+  /// check passes on finite samples only, its guidance output is finite, it refuses a bad
+  /// dt): the same step as `update`, without its input checks, the new command left in
+  /// `lastCommand()` instead of copied out. The SMC and speed stages are given only inputs
+  /// checked here (or the depth hold's output, finite by its invariant), so their own checks
+  /// are skipped as well.
+  /// Precondition: configured (setParams succeeded), nav and ref finite, dt_s finite and > 0.
+  /// @return true when lastCommand() is this step's command (with its status); false when
+  ///         finite but extreme input overflowed (the last command is then unchanged)
+  [[nodiscard]] bool updatePrechecked(const AttitudeReference<T>& ref, const NavState<T>& nav, T dt_s) noexcept {
+    AUVLOS_ASSERT(configured_ && isFinite(nav) && allFinite(ref.heading_rad, ref.pitch_rad, ref.depth_m,
+                                                            ref.speed_mps, dt_s) && dt_s > T(0));
     ActuatorCommand<T> out;
     Status status = Status::kOk;
     const auto worst = [&status](Status s) noexcept { status = status == Status::kOk ? s : status; };
@@ -209,7 +225,7 @@ class Autopilot {
       }
     } else {
       if constexpr (Features::kSmcHeading) {
-        const auto h = heading_smc_.update(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
+        const auto h = heading_smc_.updatePrechecked(ref.heading_rad, nav.heading_rad, nav.yaw_rate_radps, dt_s);
         out.rudder_rad = h.rudder_rad;
         out.rudder_saturated = h.saturated;
         worst(h.status);
@@ -224,12 +240,12 @@ class Autopilot {
         worst(d.status);
       }
     }
-    const auto q = pitch_.update(out.pitch_cmd_rad, nav.pitch_rad, nav.pitch_rate_radps, dt_s);
+    const auto q = pitch_.updatePrechecked(out.pitch_cmd_rad, nav.pitch_rad, nav.pitch_rate_radps, dt_s);
     out.stern_plane_rad = q.stern_plane_rad;
     out.stern_plane_saturated = q.saturated;
     worst(q.status);
 
-    const auto u = speed_.update(ref.speed_mps, nav.surge_mps, dt_s);
+    const auto u = speed_.updatePrechecked(ref.speed_mps, nav.surge_mps, dt_s);
     out.rpm = u.rpm;
     out.rpm_saturated = u.saturated;
     worst(u.status);
@@ -238,10 +254,10 @@ class Autopilot {
     // Finite inputs with extreme accepted gains can still overflow (inf - inf): never let a
     // non-finite command out, hold the last one and say so.
     if (!allFinite(out.rudder_rad, out.stern_plane_rad, out.rpm, out.pitch_cmd_rad)) {
-      return held(Status::kNonFiniteInput);
+      return false;
     }
     last_ = out;
-    return out;
+    return true;
   }
 
   [[nodiscard]] const AutopilotParams<T>& params() const noexcept { return params_; }

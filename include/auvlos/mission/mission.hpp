@@ -364,17 +364,26 @@ class Mission {
     held_s_ = T(0);
     last_.navigation = check;
     last_.source = source_;
-    last_.command = control_.update(last_.reference, check.nav, elapsed_s);
+    // The sample is finite (the navigation check holds any other), so is the reference
+    // (guidance checks its output) and dt was checked above: the autopilot's own input
+    // checks would only repeat these.
+    const bool commanded = control_.updatePrechecked(last_.reference, check.nav, elapsed_s);
+    last_.command = control_.lastCommand();
+    if (!commanded) {
+      last_.command.status = Status::kNonFiniteInput;  // overflowed: the last command, held
+    }
     last_.status = isValid(last_.command.status) ? last_.guidance.status : last_.command.status;
     return Status::kOk;
   }
 
   /// LOS guidance on the waypoint path into last_.guidance and last_.reference.
+  /// Precondition (what `advance` has checked): nav finite, dt_s finite and > 0.
   Status waypointTick(const NavState<T>& nav, T dt_s) noexcept {
-    const LosOutput<T> g = los_.update(nav.pos_ned, dt_s);
-    if (!isValid(g.status)) {
-      return g.status;
+    const Status s = los_.updatePrechecked(nav.pos_ned, dt_s);
+    if (!isValid(s)) {
+      return s;
     }
+    const LosOutput<T>& g = los_.lastOutput();
     last_.guidance = g;
     last_.reference.heading_rad = g.heading_rad;
     last_.reference.pitch_rad = g.pitch_rad;
