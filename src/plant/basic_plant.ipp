@@ -28,6 +28,27 @@ struct HeldInputSystem {
   }
 };
 
+// One classical Runge–Kutta step of x over dt with the system's inputs held, written out:
+// the same operations in the same order as Boost.Odeint's runge_kutta4 (vector_space_algebra),
+// so the result is the same to the bit, without its stage bookkeeping and copies.
+//   k1 = f(x), k2 = f(x + (dt/2) k1), k3 = f(x + (dt/2) k2), k4 = f(x + dt k3),
+//   x + (dt/6) k1 + (dt/3) k2 + (dt/3) k3 + (dt/6) k4 (odeint's 0 · k terms add nothing).
+template <class System, class Vector>
+void rk4Step(const System& system, Vector& x, double dt) noexcept {
+  const double half = 0.5 * dt;
+  const double sixth = (1.0 / 6.0) * dt;
+  const double third = (1.0 / 3.0) * dt;
+  Vector k1;
+  Vector k2;
+  Vector k3;
+  Vector k4;
+  system(x, k1, 0.0);
+  system(x + half * k1, k2, 0.0);
+  system(x + half * k2, k3, 0.0);
+  system(x + dt * k3, k4, 0.0);
+  x = x + sixth * k1 + third * k2 + third * k3 + sixth * k4;
+}
+
 template <class Vector>
 bool pitchSingular(const Vector& x) {
   return !(std::abs(x(4)) < kPitchSingularLimitRad);
@@ -73,8 +94,7 @@ PlantStatus BasicPlant<Vehicle>::step(const Command& command, const Current& cur
   const plant_detail::HeldInputSystem<Vehicle> system{&model_, command, current};
   Vector x = Vehicle::toVector(state_);
   if (options_.method == Integrator::kRk4) {
-    odeint::runge_kutta4<Vector, double, Vector, double, odeint::vector_space_algebra> stepper;
-    stepper.do_step(system, x, time_s_, dt_s);
+    plant_detail::rk4Step(system, x, dt_s);
   } else {
     try {
       // odeint copies its freshly constructed (deliberately uninitialised) work vectors here;

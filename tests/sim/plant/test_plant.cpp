@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <catch2/catch.hpp>
 
 #include "auvlos/sim/plant/plant.hpp"
@@ -21,7 +23,10 @@ using auvlos::sim::Plant;
 using auvlos::sim::PlantState;
 using auvlos::sim::PlantStatus;
 using auvlos::sim::PlantVector;
+using auvlos::sim::Remus100Model;
 using auvlos::sim::Remus100Params;
+using auvlos::sim::fromVector;
+using auvlos::sim::stateDerivative;
 using auvlos::sim::toVector;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -102,6 +107,39 @@ TEST_CASE("RK4 error shrinks about sixteen times when the step halves", "[plant]
   const double ratio = err_coarse / err_fine;
   CHECK(ratio > 12.0);  // fourth order: 2^4 = 16
   CHECK(ratio < 21.0);
+}
+
+TEST_CASE("an RK4 step is Boost.Odeint's runge_kutta4 step of the derivative", "[plant]") {
+  namespace odeint = boost::numeric::odeint;
+  const Remus100Model model = makeRemus100();
+  const double dt_s = 0.05;
+  // Turning, rolling and pitching at the same time, in a current, fins and rpm moving.
+  PlantState s = levelAt(8.0, 1.5, 1100.0);
+  s.eta(3) = 0.1;
+  s.eta(4) = -0.2;
+  s.eta(5) = 3.0;
+  s.nu << 1.5, 0.2, -0.1, 0.3, -0.2, 0.4;
+  s.rudder_rad = 0.1;
+  s.stern_plane_rad = -0.05;
+  const ActuatorCommand cmd{-0.2, 0.15, 1400.0};
+  const Current current{0.4, 2.0};
+  for (int k = 0; k < 50; ++k) {
+    const auto system = [&](const PlantVector& x, PlantVector& dxdt, double /*t*/) {
+      dxdt = toVector(stateDerivative(model, fromVector(x), cmd, current));
+    };
+    PlantVector want = toVector(s);
+    odeint::runge_kutta4<PlantVector, double, PlantVector, double, odeint::vector_space_algebra>().do_step(
+        system, want, 0.0, dt_s);
+    Plant plant(model);
+    REQUIRE(plant.setState(s) == PlantStatus::kOk);
+    REQUIRE(plant.step(cmd, current, dt_s) == PlantStatus::kOk);
+    const PlantVector got = toVector(plant.state());
+    for (int i = 0; i < got.size(); ++i) {
+      INFO("step " << k << ", state element " << i);
+      CHECK_THAT(got(i), WithinAbs(want(i), 1e-13 * (1.0 + std::abs(want(i)))));
+    }
+    s = fromVector(want);
+  }
 }
 
 TEST_CASE("dopri5 and RK4 agree on a manoeuvre", "[plant]") {

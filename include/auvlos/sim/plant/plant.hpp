@@ -1,7 +1,7 @@
 /// @file
-/// The plant stepper, generic over its vehicle model: Boost.Odeint `runge_kutta4` at a fixed
-/// step (commands and current held over the step), or adaptive `runge_kutta_dopri5` for
-/// accuracy checks. `Plant` is the REMUS 100's; torpedo.hpp has `TorpedoPlant`.
+/// The plant stepper, generic over its vehicle model: classical RK4 at a fixed step (commands
+/// and current held over the step; written out in the operation order of Boost.Odeint's
+/// `runge_kutta4`), or Boost.Odeint's adaptive `runge_kutta_dopri5` for accuracy checks. `Plant` is the REMUS 100's; torpedo.hpp has `TorpedoPlant`.
 /// A step that would leave a non-finite state or reach the Euler-angle singularity is
 /// refused with a status and the plant keeps its previous valid state.
 ///
