@@ -23,29 +23,43 @@ struct HeldInputSystem {
   typename Vehicle::Command command;
   Current current;
 
+  // The derivative at x, given the trigonometry of its Euler angles x(3..5).
+  void operator()(const typename Vehicle::Vector& x, typename Vehicle::Vector& dxdt,
+                  const AttitudeTrig& trig) const noexcept {
+    dxdt = Vehicle::toVector(Vehicle::derivative(*model, Vehicle::fromVector(x), command, current, trig));
+  }
+  // Odeint's signature: the trigonometry by libm.
   void operator()(const typename Vehicle::Vector& x, typename Vehicle::Vector& dxdt, double /*t*/) const noexcept {
-    dxdt = Vehicle::toVector(Vehicle::derivative(*model, Vehicle::fromVector(x), command, current));
+    (*this)(x, dxdt, attitudeTrig(x.template head<6>()));
   }
 };
 
-// One classical Runge–Kutta step of x over dt with the system's inputs held, written out:
-// the same operations in the same order as Boost.Odeint's runge_kutta4 (vector_space_algebra),
-// so the result is the same to the bit, without its stage bookkeeping and copies.
+// One classical Runge–Kutta step of x over dt with the system's inputs held, written out in
+// the operation order of Boost.Odeint's runge_kutta4 (vector_space_algebra), without its
+// stage bookkeeping and copies:
 //   k1 = f(x), k2 = f(x + (dt/2) k1), k3 = f(x + (dt/2) k2), k4 = f(x + dt k3),
 //   x + (dt/6) k1 + (dt/3) k2 + (dt/3) k3 + (dt/6) k4 (odeint's 0 · k terms add nothing).
+// The attitude's trigonometry is taken from libm at x and carried to the three other stages
+// by angle addition (attitudeTrigNear): within a few ulp of libm's, so the step equals
+// odeint's within rounding.
 template <class System, class Vector>
 void rk4Step(const System& system, Vector& x, double dt) noexcept {
   const double half = 0.5 * dt;
   const double sixth = (1.0 / 6.0) * dt;
   const double third = (1.0 / 3.0) * dt;
+  const Vec6<double> eta = x.template head<6>();
+  const AttitudeTrig trig = attitudeTrig(eta);
+  const auto stage = [&](const Vector& y, Vector& k) {
+    system(y, k, attitudeTrigNear(trig, eta, y.template head<6>()));
+  };
   Vector k1;
   Vector k2;
   Vector k3;
   Vector k4;
-  system(x, k1, 0.0);
-  system(x + half * k1, k2, 0.0);
-  system(x + half * k2, k3, 0.0);
-  system(x + dt * k3, k4, 0.0);
+  system(x, k1, trig);
+  stage(x + half * k1, k2);
+  stage(x + half * k2, k3);
+  stage(x + dt * k3, k4);
   x = x + sixth * k1 + third * k2 + third * k3 + sixth * k4;
 }
 

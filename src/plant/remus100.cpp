@@ -87,36 +87,30 @@ CrossFlowSums crossFlowSums(const Remus100Model& model, double v_r, double r) {
                        sign * (vv * d[1] + vr2 * d[2] + rr * d[3])};
 }
 
-// Sines and cosines of roll and pitch, shared by g(η) and T(Θ).
-struct RollPitchTrig {
-  double sp;  // sin φ
-  double cp;  // cos φ
-  double st;  // sin θ
-  double ct;  // cos θ
-};
-
-RollPitchTrig rollPitchTrig(double phi, double theta) {
-  return RollPitchTrig{std::sin(phi), std::cos(phi), std::sin(theta), std::cos(theta)};
-}
-
-// ned_R_body = Rz(ψ) Ry(θ) Rx(φ) in closed form (Fossen 2021, eq. 2.18) from the shared
-// roll/pitch trigonometry: the same matrix as rotZyx without its trigonometry and products.
-Mat3<double> rotZyxFromTrig(const RollPitchTrig& t, double s_psi, double c_psi) {
+// ned_R_body = Rz(ψ) Ry(θ) Rx(φ) in closed form (Fossen 2021, eq. 2.18) from the attitude's
+// trigonometry: the same matrix as rotZyx without its trigonometry and products.
+Mat3<double> rotZyxFromTrig(const AttitudeTrig& t) {
+  const double sp = t.sin_roll;
+  const double cp = t.cos_roll;
+  const double st = t.sin_pitch;
+  const double ct = t.cos_pitch;
+  const double s_psi = t.sin_yaw;
+  const double c_psi = t.cos_yaw;
   Mat3<double> r;
-  r << c_psi * t.ct, -s_psi * t.cp + c_psi * t.st * t.sp, s_psi * t.sp + c_psi * t.cp * t.st,
-      s_psi * t.ct, c_psi * t.cp + t.sp * t.st * s_psi, -c_psi * t.sp + t.st * s_psi * t.cp,
-      -t.st, t.ct * t.sp, t.ct * t.cp;
+  r << c_psi * ct, -s_psi * cp + c_psi * st * sp, s_psi * sp + c_psi * cp * st,
+      s_psi * ct, c_psi * cp + sp * st * s_psi, -c_psi * sp + st * s_psi * cp,
+      -st, ct * sp, ct * cp;
   return r;
 }
 
 // Restoring forces g(η) (Fossen 2021, ch. 4), from the attitude only.
 // moment_arm = W r_g − B r_b [N m].
 Vec6<double> restoring(double weight_n, double buoyancy_n, const Vec3<double>& moment_arm,
-                       const RollPitchTrig& trig) {
-  const double sp = trig.sp;
-  const double cp = trig.cp;
-  const double st = trig.st;
-  const double ct = trig.ct;
+                       const AttitudeTrig& trig) {
+  const double sp = trig.sin_roll;
+  const double cp = trig.cos_roll;
+  const double st = trig.sin_pitch;
+  const double ct = trig.cos_pitch;
   const double wb = weight_n - buoyancy_n;
   Vec6<double> g;
   g << wb * st, -wb * ct * sp, -wb * ct * cp,
@@ -283,13 +277,28 @@ PlantState fromVector(const PlantVector& x) noexcept {
   return s;
 }
 
+AttitudeTrig attitudeTrig(const Vec6<double>& eta) noexcept {
+  AttitudeTrig t;
+  t.sin_roll = std::sin(eta(3));
+  t.cos_roll = std::cos(eta(3));
+  t.sin_pitch = std::sin(eta(4));
+  t.cos_pitch = std::cos(eta(4));
+  t.sin_yaw = std::sin(eta(5));
+  t.cos_yaw = std::cos(eta(5));
+  return t;
+}
+
 PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,
                                const ActuatorCommand& command, const Current& current) noexcept {
+  return stateDerivative(model, state, command, current, attitudeTrig(state.eta));
+}
+
+PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,
+                               const ActuatorCommand& command, const Current& current,
+                               const AttitudeTrig& trig) noexcept {
   const Remus100Params& p = model.params;
   const Vec6<double>& eta = state.eta;
   const Vec6<double>& nu = state.nu;
-  const double phi = eta(3);
-  const double theta = eta(4);
   const double psi = eta(5);
 
   // Eq. 1: current in {b}, relative velocity, frame-rotation term of the current.
@@ -358,8 +367,8 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
 
   // Eq. 9: restoring forces, buoyancy scaled by the hull's submerged share at the free surface
   // (free_surface.hpp; 1 when submerged), the tail at depth z - x_fin sin(theta).
-  const RollPitchTrig trig = rollPitchTrig(phi, theta);
-  const SurfaceImmersion wet = surfaceImmersion(eta(2), eta(2) - model.fin_position_x_m * trig.st, 0.5 * p.diameter_m);
+  const SurfaceImmersion wet =
+      surfaceImmersion(eta(2), eta(2) - model.fin_position_x_m * trig.sin_pitch, 0.5 * p.diameter_m);
   // Submerged (wet.hull == 1, the common case) the moment arm precomputed by makeRemus100; at
   // the surface the buoyancy's part of it shrinks with the displaced volume.
   const double buoyancy_n = model.buoyancy_n * wet.hull;
@@ -398,13 +407,12 @@ PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& sta
   rate.rpm = (clipSymmetric(command.rpm, p.rpm_limit) - n_rpm) * model.propeller_rate_per_error;
 
   // Kinematics η̇ = J(η) ν (Fossen 2021, ch. 2).
-  const double sp = trig.sp;
-  const double cp = trig.cp;
-  const double ct = trig.ct;
-  const Mat3<double> ned_R_body = rotZyxFromTrig(trig, std::sin(psi), std::cos(psi));
+  const double sp = trig.sin_roll;
+  const double cp = trig.cos_roll;
+  const Mat3<double> ned_R_body = rotZyxFromTrig(trig);
   rate.eta.head<3>() = ned_R_body * nu.head<3>();
-  const double inv_ct = 1.0 / ct;
-  const double tt = trig.st * inv_ct;
+  const double inv_ct = 1.0 / trig.cos_pitch;
+  const double tt = trig.sin_pitch * inv_ct;
   rate.eta(3) = nu(3) + sp * tt * nu(4) + cp * tt * nu(5);
   rate.eta(4) = cp * nu(4) - sp * nu(5);
   rate.eta(5) = (sp * nu(4) + cp * nu(5)) * inv_ct;

@@ -124,6 +124,12 @@ TorpedoState torpedoFromVector(const TorpedoVector& x) noexcept {
 
 TorpedoStateRate stateDerivative(const TorpedoModel& model, const TorpedoState& state,
                                  const TorpedoCommand& command, const Current& current) noexcept {
+  return stateDerivative(model, state, command, current, attitudeTrig(state.eta));
+}
+
+TorpedoStateRate stateDerivative(const TorpedoModel& model, const TorpedoState& state,
+                                 const TorpedoCommand& command, const Current& current,
+                                 const AttitudeTrig& trig) noexcept {
   const TorpedoParams& p = model.params;
   // Hull, propeller thrust and torque, restoring and kinematics: the REMUS 100 terms with its
   // fins at zero (they then give no force; the REMUS lag rates are not used).
@@ -131,7 +137,7 @@ TorpedoStateRate stateDerivative(const TorpedoModel& model, const TorpedoState& 
   hull_state.eta = state.eta;
   hull_state.nu = state.nu;
   hull_state.rpm = state.rpm;
-  const PlantStateRate hull_rate = stateDerivative(model.hull, hull_state, ActuatorCommand{}, current);
+  const PlantStateRate hull_rate = stateDerivative(model.hull, hull_state, ActuatorCommand{}, current, trig);
 
   TorpedoStateRate rate;
   rate.eta = hull_rate.eta;
@@ -153,7 +159,7 @@ TorpedoStateRate stateDerivative(const TorpedoModel& model, const TorpedoState& 
   // z − x_k sin θ; exactly 1 more than a hull radius under water, so the model is unchanged
   // there), as the REMUS 100's fins and the propeller are.
   const double radius_m = 0.5 * p.hull.diameter_m;
-  const double sin_theta = std::sin(state.eta(4));
+  const double sin_theta = trig.sin_pitch;
   for (std::size_t k = 0; k < state.fin_rad.size(); ++k) {
     const double vs = v_r * model.fin_sin[k];
     const double wc = w_r * model.fin_cos[k];

@@ -292,3 +292,30 @@ TEST_CASE("the cross-flow drag equals the strip sum wherever the cross-flow chan
   }
   CHECK(checked == 4 * 45);
 }
+
+TEST_CASE("the attitude trigonometry carried to a nearby pose is libm's within rounding", "[plant][remus100]") {
+  using auvlos::sim::attitudeTrig;
+  using auvlos::sim::attitudeTrigNear;
+  using auvlos::sim::AttitudeTrig;
+  using auvlos::sim::kNearAngleRad;
+  std::srand(13);
+  const auto uniform = [](double lo, double hi) { return lo + (hi - lo) * double(std::rand()) / RAND_MAX; };
+  for (int k = 0; k < 10000; ++k) {
+    auvlos::Vec6<double> base = auvlos::Vec6<double>::Zero();
+    base.tail<3>() << uniform(-3.2, 3.2), uniform(-1.4, 1.4), uniform(-7.0, 7.0);
+    // Changes up to the series' limit, and some beyond it (libm then).
+    const double reach = k % 10 == 0 ? 4.0 * kNearAngleRad : kNearAngleRad;
+    auvlos::Vec6<double> eta = base;
+    eta.tail<3>() += auvlos::Vec3<double>(uniform(-reach, reach), uniform(-reach, reach), uniform(-reach, reach));
+    const AttitudeTrig got = attitudeTrigNear(attitudeTrig(base), base, eta);
+    const AttitudeTrig want = attitudeTrig(eta);
+    INFO("base " << base.tail<3>().transpose() << ", pose " << eta.tail<3>().transpose());
+    const double tol = 4e-16;  // a few ulp of a value in [-1, 1]
+    CHECK_THAT(got.sin_roll, WithinAbs(want.sin_roll, tol));
+    CHECK_THAT(got.cos_roll, WithinAbs(want.cos_roll, tol));
+    CHECK_THAT(got.sin_pitch, WithinAbs(want.sin_pitch, tol));
+    CHECK_THAT(got.cos_pitch, WithinAbs(want.cos_pitch, tol));
+    CHECK_THAT(got.sin_yaw, WithinAbs(want.sin_yaw, tol));
+    CHECK_THAT(got.cos_yaw, WithinAbs(want.cos_yaw, tol));
+  }
+}

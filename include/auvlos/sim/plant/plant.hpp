@@ -61,8 +61,9 @@ struct IntegratorOptions {
 ///    `eta` and `nu`); `Command`: the actuator commands; `Vector`: a fixed-size Eigen
 ///    column vector with η in 0..5, ν in 6..11 and the actuator states after them;
 ///  - `static Vector toVector(const State&)`, `static State fromVector(const Vector&)`;
-///  - `static State derivative(const Model&, const State&, const Command&, const Current&)`
-///    (noexcept, allocation-free: the state derivative in the State layout);
+///  - `static State derivative(const Model&, const State&, const Command&, const Current&,
+///    const AttitudeTrig&)` (noexcept, allocation-free: the state derivative in the State
+///    layout, given the trigonometry of the state's Euler angles η(3..5));
 ///  - `static bool finite(const Command&)`.
 /// The actuator description and the control allocation a run needs are in vehicle.hpp.
 struct Remus100Vehicle {
@@ -72,8 +73,9 @@ struct Remus100Vehicle {
   using Vector = PlantVector;
   static Vector toVector(const State& s) noexcept { return sim::toVector(s); }
   static State fromVector(const Vector& x) noexcept { return sim::fromVector(x); }
-  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur) noexcept {
-    return stateDerivative(m, s, c, cur);
+  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur,
+                          const AttitudeTrig& trig) noexcept {
+    return stateDerivative(m, s, c, cur, trig);
   }
   static bool finite(const Command& c) noexcept {
     return std::isfinite(c.rudder_rad) && std::isfinite(c.stern_plane_rad) && std::isfinite(c.rpm);

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include <Eigen/Core>
 
@@ -145,6 +146,64 @@ PlantVector toVector(const PlantState& state) noexcept;
 /// Unpack the integrator's vector.
 PlantState fromVector(const PlantVector& x) noexcept;
 
+/// Sines and cosines of a pose's Euler angles φ, θ, ψ: what one evaluation of the equations
+/// of motion needs of them (restoring forces, kinematics).
+struct AttitudeTrig {
+  double sin_roll{0.0};   ///< sin φ
+  double cos_roll{1.0};   ///< cos φ
+  double sin_pitch{0.0};  ///< sin θ
+  double cos_pitch{1.0};  ///< cos θ
+  double sin_yaw{0.0};    ///< sin ψ
+  double cos_yaw{1.0};    ///< cos ψ
+};
+
+/// Largest angle change [rad] attitudeTrigNear() takes by series (beyond it: libm).
+inline constexpr double kNearAngleRad = 0.0625;
+
+/// The trigonometry of eta's angles [φ, θ, ψ] = eta(3..5), by libm.
+AttitudeTrig attitudeTrig(const Vec6<double>& eta) noexcept;
+
+namespace plant_detail {
+// sin(a + d) and cos(a + d) from s = sin a, c = cos a and |d| <= kNearAngleRad: sin d and
+// cos d − 1 by their series to d⁹ and d¹⁰ (Horner), then the angle addition.
+inline void addAngle(double s, double c, double d, double& sin_out, double& cos_out) {
+  constexpr double kS3 = -1.0 / 6.0;  // Taylor coefficients of sin: −1/3!, 1/5!, −1/7!, 1/9!
+  constexpr double kS5 = 1.0 / 120.0;
+  constexpr double kS7 = -1.0 / 5040.0;
+  constexpr double kS9 = 1.0 / 362880.0;
+  constexpr double kC2 = -0.5;  // of cos: −1/2!, 1/4!, −1/6!, 1/8!, −1/10!
+  constexpr double kC4 = 1.0 / 24.0;
+  constexpr double kC6 = -1.0 / 720.0;
+  constexpr double kC8 = 1.0 / 40320.0;
+  constexpr double kC10 = -1.0 / 3628800.0;
+  const double d2 = d * d;
+  const double sin_d = d + d * d2 * (kS3 + d2 * (kS5 + d2 * (kS7 + d2 * kS9)));
+  const double cos_d_m1 = d2 * (kC2 + d2 * (kC4 + d2 * (kC6 + d2 * (kC8 + d2 * kC10))));
+  sin_out = s + (s * cos_d_m1 + c * sin_d);
+  cos_out = c + (c * cos_d_m1 - s * sin_d);
+}
+}  // namespace plant_detail
+
+/// The trigonometry of eta's angles from `base`, that of base_eta's: by angle addition, the
+/// sine and cosine of each change d = eta(i) − base_eta(i) from their series (to d⁹ and d¹⁰,
+/// remainders below 1e-20) when every |d| <= kNearAngleRad, as between the stages of one
+/// integration step; by libm otherwise. Equal to attitudeTrig(eta) within a few ulp.
+inline AttitudeTrig attitudeTrigNear(const AttitudeTrig& base, const Vec6<double>& base_eta,
+                                     const Vec6<double>& eta) noexcept {
+  const double d_roll = eta(3) - base_eta(3);
+  const double d_pitch = eta(4) - base_eta(4);
+  const double d_yaw = eta(5) - base_eta(5);
+  using std::abs;
+  if (!(abs(d_roll) <= kNearAngleRad && abs(d_pitch) <= kNearAngleRad && abs(d_yaw) <= kNearAngleRad)) {
+    return attitudeTrig(eta);
+  }
+  AttitudeTrig t;
+  plant_detail::addAngle(base.sin_roll, base.cos_roll, d_roll, t.sin_roll, t.cos_roll);
+  plant_detail::addAngle(base.sin_pitch, base.cos_pitch, d_pitch, t.sin_pitch, t.cos_pitch);
+  plant_detail::addAngle(base.sin_yaw, base.cos_yaw, d_yaw, t.sin_yaw, t.cos_yaw);
+  return t;
+}
+
 /// One evaluation of the REMUS 100 equations of motion ([1], [2]):
 /// ν̇ = a_c + M⁻¹ (τ + τ_ld + τ_cf − (C(ν_r) + D(U_r)) ν_r − g(η)), η̇ = J(η) ν, and the
 /// first-order actuator lags. Actuator states are clipped to their limits before they make
@@ -156,5 +215,11 @@ PlantState fromVector(const PlantVector& x) noexcept;
 /// No allocation; the output is non-finite only when the input is.
 PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,
                                const ActuatorCommand& command, const Current& current) noexcept;
+
+/// The same with the trigonometry of state.eta's angles given (attitudeTrig(state.eta), or
+/// attitudeTrigNear() of a nearby pose's): what an integrator's stages call.
+PlantStateRate stateDerivative(const Remus100Model& model, const PlantState& state,
+                               const ActuatorCommand& command, const Current& current,
+                               const AttitudeTrig& trig) noexcept;
 
 }  // namespace auvlos::sim

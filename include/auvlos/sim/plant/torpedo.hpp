@@ -131,6 +131,10 @@ TorpedoState torpedoFromVector(const TorpedoVector& x) noexcept;
 /// Precondition: |θ| < 90°.
 TorpedoStateRate stateDerivative(const TorpedoModel& model, const TorpedoState& state,
                                  const TorpedoCommand& command, const Current& current) noexcept;
+/// The same with the trigonometry of state.eta's angles given (see remus100.hpp).
+TorpedoStateRate stateDerivative(const TorpedoModel& model, const TorpedoState& state,
+                                 const TorpedoCommand& command, const Current& current,
+                                 const AttitudeTrig& trig) noexcept;
 
 /// Control allocation: the generalised command (rudder δ_r, stern plane δ_s in REMUS signs,
 /// rpm) on the fins, δ_k = −sin φ_k δ_r + cos φ_k δ_s, each clipped to its limit (rpm as is).
@@ -147,8 +151,9 @@ struct TorpedoVehicle {
   using Vector = TorpedoVector;
   static Vector toVector(const State& s) noexcept { return sim::toVector(s); }
   static State fromVector(const Vector& x) noexcept { return torpedoFromVector(x); }
-  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur) noexcept {
-    return stateDerivative(m, s, c, cur);
+  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur,
+                          const AttitudeTrig& trig) noexcept {
+    return stateDerivative(m, s, c, cur, trig);
   }
   static bool finite(const Command& c) noexcept {
     bool ok = std::isfinite(c.rpm);
