@@ -261,22 +261,6 @@ Remus100Model makeRemus100(const Remus100Params& params) {
   return model;
 }
 
-PlantVector toVector(const PlantState& state) noexcept {
-  PlantVector x;
-  x << state.eta, state.nu, state.rudder_rad, state.stern_plane_rad, state.rpm;
-  return x;
-}
-
-PlantState fromVector(const PlantVector& x) noexcept {
-  PlantState s;
-  s.eta = x.head<6>();
-  s.nu = x.segment<6>(6);
-  s.rudder_rad = x(12);
-  s.stern_plane_rad = x(13);
-  s.rpm = x(14);
-  return s;
-}
-
 AttitudeTrig attitudeTrig(const Vec6<double>& eta) noexcept {
   AttitudeTrig t;
   t.sin_roll = std::sin(eta(3));

@@ -141,10 +141,23 @@ struct ActuatorCommand {
 /// The plant state as one 15-vector [η, ν, δ_r, δ_s, n] (the integrator's state type).
 using PlantVector = Eigen::Matrix<double, 15, 1>;
 
-/// Pack a state into the integrator's vector.
-PlantVector toVector(const PlantState& state) noexcept;
+/// Pack a state into the integrator's vector (inline: the integrator's stages call it).
+inline PlantVector toVector(const PlantState& state) noexcept {
+  PlantVector x;
+  x << state.eta, state.nu, state.rudder_rad, state.stern_plane_rad, state.rpm;
+  return x;
+}
+
 /// Unpack the integrator's vector.
-PlantState fromVector(const PlantVector& x) noexcept;
+inline PlantState fromVector(const PlantVector& x) noexcept {
+  PlantState s;
+  s.eta = x.head<6>();
+  s.nu = x.segment<6>(6);
+  s.rudder_rad = x(12);
+  s.stern_plane_rad = x(13);
+  s.rpm = x(14);
+  return s;
+}
 
 /// Sines and cosines of a pose's Euler angles φ, θ, ψ: what one evaluation of the equations
 /// of motion needs of them (restoring forces, kinematics).
