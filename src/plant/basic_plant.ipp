@@ -23,10 +23,45 @@ struct HeldInputSystem {
   typename Vehicle::Command command;
   Current current;
 
+  // The derivative at x, given the trigonometry of its Euler angles x(3..5).
+  void operator()(const typename Vehicle::Vector& x, typename Vehicle::Vector& dxdt,
+                  const AttitudeTrig& trig) const noexcept {
+    dxdt = Vehicle::toVector(Vehicle::derivative(*model, Vehicle::fromVector(x), command, current, trig));
+  }
+  // Odeint's signature: the trigonometry by libm.
   void operator()(const typename Vehicle::Vector& x, typename Vehicle::Vector& dxdt, double /*t*/) const noexcept {
-    dxdt = Vehicle::toVector(Vehicle::derivative(*model, Vehicle::fromVector(x), command, current));
+    (*this)(x, dxdt, attitudeTrig(x.template head<6>()));
   }
 };
+
+// One classical Runge–Kutta step of x over dt with the system's inputs held, written out in
+// the operation order of Boost.Odeint's runge_kutta4 (vector_space_algebra), without its
+// stage bookkeeping and copies:
+//   k1 = f(x), k2 = f(x + (dt/2) k1), k3 = f(x + (dt/2) k2), k4 = f(x + dt k3),
+//   x + (dt/6) k1 + (dt/3) k2 + (dt/3) k3 + (dt/6) k4 (odeint's 0 · k terms add nothing).
+// The attitude's trigonometry is taken from libm at x and carried to the three other stages
+// by angle addition (attitudeTrigNear): within a few ulp of libm's, so the step equals
+// odeint's within rounding.
+template <class System, class Vector>
+void rk4Step(const System& system, Vector& x, double dt) noexcept {
+  const double half = 0.5 * dt;
+  const double sixth = (1.0 / 6.0) * dt;
+  const double third = (1.0 / 3.0) * dt;
+  const Vec6<double> eta = x.template head<6>();
+  const AttitudeTrig trig = attitudeTrig(eta);
+  const auto stage = [&](const Vector& y, Vector& k) {
+    system(y, k, attitudeTrigNear(trig, eta, y.template head<6>()));
+  };
+  Vector k1;
+  Vector k2;
+  Vector k3;
+  Vector k4;
+  system(x, k1, trig);
+  stage(x + half * k1, k2);
+  stage(x + half * k2, k3);
+  stage(x + dt * k3, k4);
+  x = x + sixth * k1 + third * k2 + third * k3 + sixth * k4;
+}
 
 template <class Vector>
 bool pitchSingular(const Vector& x) {
@@ -73,8 +108,7 @@ PlantStatus BasicPlant<Vehicle>::step(const Command& command, const Current& cur
   const plant_detail::HeldInputSystem<Vehicle> system{&model_, command, current};
   Vector x = Vehicle::toVector(state_);
   if (options_.method == Integrator::kRk4) {
-    odeint::runge_kutta4<Vector, double, Vector, double, odeint::vector_space_algebra> stepper;
-    stepper.do_step(system, x, time_s_, dt_s);
+    plant_detail::rk4Step(system, x, dt_s);
   } else {
     try {
       // odeint copies its freshly constructed (deliberately uninitialised) work vectors here;

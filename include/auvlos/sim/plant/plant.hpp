@@ -1,7 +1,7 @@
 /// @file
-/// The plant stepper, generic over its vehicle model: Boost.Odeint `runge_kutta4` at a fixed
-/// step (commands and current held over the step), or adaptive `runge_kutta_dopri5` for
-/// accuracy checks. `Plant` is the REMUS 100's; torpedo.hpp has `TorpedoPlant`.
+/// The plant stepper, generic over its vehicle model: classical RK4 at a fixed step (commands
+/// and current held over the step; written out in the operation order of Boost.Odeint's
+/// `runge_kutta4`), or Boost.Odeint's adaptive `runge_kutta_dopri5` for accuracy checks. `Plant` is the REMUS 100's; torpedo.hpp has `TorpedoPlant`.
 /// A step that would leave a non-finite state or reach the Euler-angle singularity is
 /// refused with a status and the plant keeps its previous valid state.
 ///
@@ -61,8 +61,9 @@ struct IntegratorOptions {
 ///    `eta` and `nu`); `Command`: the actuator commands; `Vector`: a fixed-size Eigen
 ///    column vector with η in 0..5, ν in 6..11 and the actuator states after them;
 ///  - `static Vector toVector(const State&)`, `static State fromVector(const Vector&)`;
-///  - `static State derivative(const Model&, const State&, const Command&, const Current&)`
-///    (noexcept, allocation-free: the state derivative in the State layout);
+///  - `static State derivative(const Model&, const State&, const Command&, const Current&,
+///    const AttitudeTrig&)` (noexcept, allocation-free: the state derivative in the State
+///    layout, given the trigonometry of the state's Euler angles η(3..5));
 ///  - `static bool finite(const Command&)`.
 /// The actuator description and the control allocation a run needs are in vehicle.hpp.
 struct Remus100Vehicle {
@@ -72,8 +73,9 @@ struct Remus100Vehicle {
   using Vector = PlantVector;
   static Vector toVector(const State& s) noexcept { return sim::toVector(s); }
   static State fromVector(const Vector& x) noexcept { return sim::fromVector(x); }
-  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur) noexcept {
-    return stateDerivative(m, s, c, cur);
+  static State derivative(const Model& m, const State& s, const Command& c, const Current& cur,
+                          const AttitudeTrig& trig) noexcept {
+    return stateDerivative(m, s, c, cur, trig);
   }
   static bool finite(const Command& c) noexcept {
     return std::isfinite(c.rudder_rad) && std::isfinite(c.stern_plane_rad) && std::isfinite(c.rpm);
