@@ -77,7 +77,7 @@ def firmware_table(fw):
         f"{m4['core_bss_bytes'] + m4['min_core_bss_bytes']} | {m7['core_data_bytes'] + m7['min_core_data_bytes']} / "
         f"{m7['core_bss_bytes'] + m7['min_core_bss_bytes']} | 0 / 0 | |",
         row("`-fstack-usage`: frame of `Mission::update` (callees excluded)", "stack_static_tick_frame_bytes", " B"),
-        row("`-fstack-usage`: largest frame in the images' core (`LosGuidance::update`)", "stack_static_max_frame_bytes",
+        row("`-fstack-usage`: largest frame in the images' core (`LosGuidance::updatePrechecked`, the tick's guidance step)", "stack_static_max_frame_bytes",
             " B"),
         row("painted stack high-water of one tick, libm included", "tick_stack_painted_bytes", " B", "≤ 1 KiB"),
         row("instructions per tick, worst row (a row that switches legs)", "tick_instructions_max", "", "≤ 2000"),

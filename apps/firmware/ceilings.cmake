@@ -36,35 +36,40 @@
 # 31635 B, tick worst / mean 2645 / 2148 (M4), 3141 / 2481 (M7), frame of Mission::update
 # 16 / 24 B (it no longer inlines the held copy). Ceilings about 4 % above (frames: the next
 # multiple of 8),
-# but the M4 min core's at its goal, 16 KiB (4 % above would allow passing it).
+# but the M4 min core's at its goal, 16 KiB (4 % above would allow passing it) until both were merged.
 # The tick's copies and repeated checks removed (the navigation check dead-reckons only when
 # it feeds the dead-reckoned position, outputs built in place, one finiteness check of the
 # sample for every stage, the legs' angles at setPath, allFinite by one sum): M4 / M7 tick
 # mean 1468 / 1581 and worst 1898 / 2109 instructions, painted stack 556 / 960 B; those
 # ceilings lowered to about 4 % above.
+# Both together (feature sets and the tick's changes) measured M4 / M7: images' core .text
+# 14759 / 16351 B, full core 29549 / 32041 B, tick worst / mean 1823 / 1415 and 1981 / 1480
+# instructions, painted stack 556 / 944 B, largest frame (LosGuidance::updatePrechecked)
+# 336 / 608 B, frame of Mission::update 16 / 24 B. Every ceiling set about 4 % above (frames:
+# the next multiple of 8); the M4 images' core's is now below its 16 KiB goal.
 
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, min core .text <= 16 KiB)
-set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 16384)
+set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 15350)
 set(AUVLOS_FW_CEILING_m4_min_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_min_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m4_core_text_bytes 32090)
+set(AUVLOS_FW_CEILING_m4_core_text_bytes 30730)
 set(AUVLOS_FW_CEILING_m4_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m4_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m4_stack_static_tick_frame_bytes 24)
-set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 384)
+set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 352)
 set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 580)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_max 1975)
-set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1525)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_max 1895)
+set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1470)
 
 # Cortex-M7, double core
-set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17750)
+set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17005)
 set(AUVLOS_FW_CEILING_m7_min_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_min_core_bss_bytes 0)
-set(AUVLOS_FW_CEILING_m7_core_text_bytes 32900)
+set(AUVLOS_FW_CEILING_m7_core_text_bytes 33325)
 set(AUVLOS_FW_CEILING_m7_core_data_bytes 0)
 set(AUVLOS_FW_CEILING_m7_core_bss_bytes 0)
 set(AUVLOS_FW_CEILING_m7_stack_static_tick_frame_bytes 32)
-set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 685)
-set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 1000)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_max 2195)
-set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1645)
+set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 640)
+set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 985)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_max 2060)
+set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1540)
