@@ -247,6 +247,7 @@ std::string pathText(py::handle p) { return py::str(py::module_::import("os").at
 py::dict summaryDict(const sim::Summary& s) {
   py::dict d;
   d["scenario"] = s.scenario;
+  d["vehicle"] = s.vehicle;
   d["status"] = s.status;
   d["reached"] = s.reached;
   d["waypoints_reached"] = s.waypoints_reached;

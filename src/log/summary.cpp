@@ -40,6 +40,7 @@ std::string jsonText(const nlohmann::ordered_json& j) {
 std::string toJson(const Summary& s) {
   nlohmann::ordered_json j;
   j["scenario"] = s.scenario;
+  j["vehicle"] = s.vehicle;
   j["status"] = s.status;
   j["reached"] = s.reached;
   j["waypoints_reached"] = s.waypoints_reached;
@@ -84,6 +85,7 @@ std::string toJson(const Summary& s) {
 std::string toText(const Summary& s) {
   std::string out;
   out += "scenario        " + printable(s.scenario) + "\n";
+  out += "vehicle         " + printable(s.vehicle) + "\n";
   out += "status          " + s.status + (s.reached ? " (mission completed)\n" : " (mission failed)\n");
   out += "waypoints       " + std::to_string(s.waypoints_reached) + " of " + std::to_string(s.waypoints_total) +
          " reached, " + std::to_string(s.waypoints_passed) + " passed (worst miss " +

@@ -255,6 +255,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
 
   Summary& sum = result.summary;
   sum.scenario = s.name;
+  sum.vehicle = toString(s.vehicle.model);
   sum.waypoints_total = path.size() > 0 ? static_cast<int>(path.size()) - 1 : 0;
   if (s.path_source == PathSource::kPlanner && result.status != MissionStatus::kTimeLimit) {
     sum.status = toString(result.status);  // the plan failed: nothing to fly

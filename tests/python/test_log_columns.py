@@ -100,6 +100,7 @@ def test_torpedo_fins_follow_the_allocation(source_dir):
     autopilot's rudder and stern-plane commands (docs/simulator.md, Vehicles)."""
     run = auvlos.run(auvlos.load_scenario(source_dir / "scenarios" / "three_wp_torpedo.yaml"))
     assert run.status == "completed"
+    assert run.summary["vehicle"] == "torpedo"  # the summary says which vehicle flew
     log = run.log
     for k, (col, sign) in enumerate((("delta_r", 1), ("delta_r", -1), ("delta_s", -1), ("delta_s", 1)), start=1):
         assert np.array_equal(log[f"delta_{k}_cmd_rad"], sign * log[f"{col}_cmd_rad"])

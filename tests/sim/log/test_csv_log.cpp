@@ -137,7 +137,7 @@ TEST_CASE("the summary JSON has every documented key and null for missing statis
   s.exit_code = 1;
   const std::string json = auvlos::sim::toJson(s);
   for (const char* key :
-       {"scenario", "status", "reached", "waypoints_reached", "waypoints_total", "sim_time_s", "path_length_m",
+       {"scenario", "vehicle", "status", "reached", "waypoints_reached", "waypoints_total", "sim_time_s", "path_length_m",
         "captured", "capture_time_s", "cross_track_rms_m", "cross_track_max_m", "vertical_track_rms_m",
         "vertical_track_max_m", "final_position_error_m", "wall_time_s", "real_time_factor", "nav_fault_ticks",
         "nav_non_finite_ticks", "nav_stale_ticks", "nav_jump_ticks", "nav_jumps_accepted", "nav_dead_reckoned_ticks",

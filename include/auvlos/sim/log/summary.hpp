@@ -49,6 +49,7 @@ struct WaypointRecord {
 
 struct Summary {
   std::string scenario;                 ///< scenario name
+  std::string vehicle;                  ///< the vehicle model flown (`vehicle.model`: remus100, torpedo)
   std::string status;                   ///< mission status (see MissionStatus)
   bool reached{false};                  ///< mission completed
   int waypoints_reached{0};             ///< leg end points come within the acceptance radius of
