@@ -300,3 +300,23 @@ TEMPLATE_TEST_CASE("a field error too large to square is held, never output as i
   REQUIRE(m.setLine(auvlos::Vec3<T>(0, 0, 10), T(0), T(400), auvlos::Replan::kKeepControl) == Status::kOk);
   CHECK(m.update(nav, T(0.1)).status == Status::kOk);  // flies again on a line it can square
 }
+
+TEMPLATE_TEST_CASE("a field mission of the shortest positive length finishes with a finite fraction", "[mission][field][bad-input]",
+                   float, double) {
+  using T = TestType;
+  // The length is accepted (> 0); the first step flown finishes it, and flown / length would
+  // be 0.13 m / denorm_min = inf: the fraction of a finished field mission is 1.
+  TestMission<T> m;
+  REQUIRE(m.setParams({}) == Status::kOk);
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  REQUIRE(m.setLine(auvlos::Vec3<T>(0, 0, 10), T(0), tiny) == Status::kOk);
+  auvlos::NavState<T> nav;
+  nav.pos_ned = auvlos::Vec3<T>(0, 2, 10);
+  nav.surge_mps = T(1.3);
+  REQUIRE(isValid(m.update(nav, T(0.1)).status));
+  nav.pos_ned.x() += T(0.13);
+  const auvlos::MissionOutput<T> out = m.update(nav, T(0.1));
+  CHECK(out.status == Status::kFinished);
+  CHECK(out.guidance.finished);
+  CHECK(out.guidance.along_track_fraction == T(1));
+}

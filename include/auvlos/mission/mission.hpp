@@ -423,7 +423,8 @@ class Mission {
       g.along_track_m = flown_m_;
       g.cross_track_m = f.cross_track_m;
       g.vertical_track_m = f.depth_error_m;
-      g.along_track_fraction = flown_m_ / field_length_m_;
+      // Finished: 1, not flown / length, which overflows for a length as short as a denormal.
+      g.along_track_fraction = finished ? T(1) : flown_m_ / field_length_m_;
       g.lyapunov = lyapunov;
       g.switched = finished && !g.finished;
       g.finished = finished;
