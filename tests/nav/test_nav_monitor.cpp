@@ -106,6 +106,25 @@ TEMPLATE_TEST_CASE("a still fix while moving is dead-reckoned and reported stale
   CHECK(c.action == NavAction::kUse);
 }
 
+TEMPLATE_TEST_CASE("a dead-reckoning step past the scalar's range is held, not fed", "[nav_monitor]", float, double) {
+  using T = TestType;
+  // A still fix with a finite but absurd surge (max / 2 m/s) over 4 s: the step is 2 max, past
+  // the range. The tick must not be fed an infinite position (found by fuzz_guidance_tick).
+  NavMonitor<T> m = monitor<T>();
+  REQUIRE(m.update(northbound<T>(T(10)), T(0.1)).action == NavAction::kUse);
+  const T absurd = std::numeric_limits<T>::max() / T(2);
+  const auvlos::NavCheck<T> c = m.update(northbound<T>(T(10), absurd), T(4));
+  CHECK(c.action == NavAction::kHold);
+  CHECK(c.health == NavHealth::kNonFinite);
+  CHECK(c.status == Status::kNonFiniteInput);
+  CHECK(auvlos::isFinite(c.nav));
+  CHECK(c.nav.pos_ned.x() == T(10));  // the last good state
+  // A sane still fix afterwards is dead-reckoned from where the track was.
+  const auvlos::NavCheck<T> next = m.update(northbound<T>(T(10)), T(0.1));
+  CHECK(next.action == NavAction::kDeadReckon);
+  CHECK_THAT(static_cast<double>(next.nav.pos_ned.x()), WithinAbs(10.1, 1e-5));
+}
+
 TEMPLATE_TEST_CASE("a still fix at rest is not stale", "[nav_monitor]", float, double) {
   using T = TestType;
   auto m = monitor<T>();

@@ -190,8 +190,14 @@ class NavMonitor {
   /// The sample with its position dead-reckoned one step further. Only the ticks that feed
   /// the dead-reckoned position advance it (its sine and cosine are the costliest part of a
   /// check): a tick that accepts its fix restarts it there, so a step taken then is discarded.
+  /// A step that would carry the position past the scalar's range (finite but absurd speed or
+  /// time) holds instead: the tick never gets a non-finite position.
   NavCheck<T> deadReckoned(const NavState<T>& sample, T dt_s, NavHealth health) noexcept {
-    dead_reckoned_ += deadReckoningStep(sample, dt_s);
+    const Vec3<T> next = dead_reckoned_ + deadReckoningStep(sample, dt_s);
+    if (!allFinite(next.x(), next.y(), next.z())) {
+      return NavCheck<T>{NavHealth::kNonFinite, NavAction::kHold, last_good_, fix_age_s_, Status::kNonFiniteInput};
+    }
+    dead_reckoned_ = next;
     NavCheck<T> out{health, NavAction::kDeadReckon, sample, fix_age_s_, Status::kOk};
     out.nav.pos_ned = dead_reckoned_;
     last_good_ = out.nav;
