@@ -320,3 +320,29 @@ TEMPLATE_TEST_CASE("a field mission of the shortest positive length finishes wit
   CHECK(out.guidance.finished);
   CHECK(out.guidance.along_track_fraction == T(1));
 }
+
+TEMPLATE_TEST_CASE("pitch constants whose restoring term overflows are refused at set-up", "[mission][bad-input]",
+                   float, double) {
+  using T = TestType;
+  // T_theta and omega_theta^2 are each finite, their product is not: the pitch SMC's restoring
+  // disturbance -T w^2 sin(theta) would be non-finite in the tick and its NaN would reach the
+  // loop's integrator (found by fuzz_guidance_tick). Refused by setParams; nothing changes.
+  const T big = T(2) * std::sqrt(std::numeric_limits<T>::max());
+  TestMission<T> m;
+  REQUIRE(m.setParams({}) == Status::kOk);
+  REQUIRE(m.setPath(straightLeg(T(0))) == Status::kOk);
+  auvlos::MissionParams<T> extreme;
+  extreme.control.pitch.pitch_time_constant_s = big;
+  extreme.control.pitch.restoring_1ps2 = big;
+  CHECK(auvlos::Autopilot<T>::validate(extreme.control) == Status::kInvalidParameter);
+  CHECK(m.setParams(extreme) == Status::kInvalidParameter);
+  CHECK(m.params().control.pitch.restoring_1ps2 == auvlos::MissionParams<T>{}.control.pitch.restoring_1ps2);
+  extreme.control.pitch.restoring_1ps2 = T(1);  // each alone is accepted
+  CHECK(m.setParams(extreme) == Status::kOk);
+  auvlos::NavState<T> nav;
+  nav.pos_ned = auvlos::Vec3<T>(0, 1, 5);
+  nav.pitch_rad = T(0.05);
+  nav.surge_mps = T(1.3);
+  const auvlos::MissionOutput<T> out = m.update(nav, T(0.1));
+  CHECK(std::isfinite(out.command.stern_plane_rad));
+}

@@ -62,6 +62,12 @@ class PitchSmc {
     if (!isFinite(p.restoring_1ps2) || !(p.restoring_1ps2 >= T(0))) {
       return Status::kInvalidParameter;
     }
+    // The restoring disturbance T_theta omega^2 sin(theta) must stay finite for every pitch:
+    // two accepted constants whose product overflows are refused here, at set-up, rather than
+    // checked in every tick.
+    if (isFinite(p.pitch_time_constant_s) && !isFinite(p.pitch_time_constant_s * p.restoring_1ps2)) {
+      return Status::kInvalidParameter;
+    }
     const Status s = loop_.setParams(toGains(p), p.stern_plane_limit_rad, p.reference);
     if (s == Status::kOk) {
       params_ = p;
