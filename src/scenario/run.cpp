@@ -1,23 +1,19 @@
 /// @file
 /// runScenario: the closed loop plant -> guidance -> controllers -> plant, and the summary.
+/// The set-up and the summary recorder are run_setup.cpp and summary_recorder.cpp (run_parts.hpp).
 #include "auvlos/sim/scenario/run.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <limits>
 #include <memory>
-#include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "auvlos/mission/mission.hpp"
 #include "auvlos/sim/nav/nav_faults.hpp"
 #include "auvlos/sim/plant/plant.hpp"
 #include "auvlos/sim/plant/vehicle.hpp"
-#include "auvlos/sim/scenario/mission_setup.hpp"
-
-#include "../detail/checks.hpp"
+#include "run_parts.hpp"
 
 namespace auvlos::sim {
 
@@ -42,28 +38,7 @@ int exitCode(MissionStatus s) noexcept { return s == MissionStatus::kCompleted ?
 
 namespace {
 
-using Path = SimPath;
-
-using detail::requireOk;
-
-/// Plan around the obstacles; the outcome's mission status on failure.
-MissionStatus planPathFor(const Scenario& s, Path& path) {
-  if (s.planner.obstacles.size() > kSimMaxObstacles) {
-    throw std::invalid_argument("planner.obstacles: at most " + std::to_string(kSimMaxObstacles));
-  }
-  PotentialField<double, kSimMaxObstacles> field;
-  requireOk(field.setParams(potentialFieldParams(s)), "planner field parameters");
-  requireOk(field.setGoal(s.planner.goal_ned_m), "planner.goal_ned_m");
-  for (const auto& ob : s.planner.obstacles) {
-    requireOk(field.addObstacle(ob.center_ned_m, ob.radius_m), "planner.obstacles");
-  }
-  const Vec3<double> start = s.planner.has_start ? s.planner.start_ned_m : s.initial.pos_ned_m;
-  const FieldPlanResult<double> r = planPath(field, start, plannerParams(s), path);
-  if (r.status == Status::kLocalMinimum) {
-    return MissionStatus::kLocalMinimum;
-  }
-  return r.status == Status::kOk ? MissionStatus::kCompleted : MissionStatus::kPlannerFailed;
-}
+using run_detail::Path;
 
 /// The navigation state the tick sees, from the plant state.
 NavState<double> navOf(const Vec6<double>& eta, const Vec6<double>& nu) {
@@ -85,28 +60,6 @@ ActuatorCommand plantCommand(const auvlos::ActuatorCommand<double>& c) {
   p.stern_plane_rad = c.stern_plane_rad;
   p.rpm = c.rpm;
   return p;
-}
-
-/// The initial pose η and velocity ν (actuators at rest).
-std::pair<Vec6<double>, Vec6<double>> initialState(const Scenario& s) {
-  Vec6<double> eta = Vec6<double>::Zero();
-  Vec6<double> nu = Vec6<double>::Zero();
-  eta.head<3>() = s.initial.pos_ned_m;
-  eta[4] = s.initial.pitch_rad;
-  eta[5] = s.initial.heading_rad;
-  nu[0] = s.initial.speed_mps;
-  return {eta, nu};
-}
-
-/// The navigation-health counts of the summary.
-void countNav(Summary& sum, const NavCheck<double>& nav, bool fault_active) {
-  sum.nav_fault_ticks += fault_active ? 1 : 0;
-  sum.nav_non_finite_ticks += nav.health == NavHealth::kNonFinite ? 1 : 0;
-  sum.nav_stale_ticks += nav.health == NavHealth::kStale ? 1 : 0;
-  sum.nav_jump_ticks += nav.health == NavHealth::kJump ? 1 : 0;
-  sum.nav_jumps_accepted += nav.health == NavHealth::kJumpAccepted ? 1 : 0;
-  sum.nav_dead_reckoned_ticks += nav.action == NavAction::kDeadReckon ? 1 : 0;
-  sum.nav_held_ticks += nav.action == NavAction::kHold ? 1 : 0;
 }
 
 TickSample sampleOf(double t_s, const VehiclePlant& plant, const NavState<double>& nav_sample,
@@ -139,77 +92,6 @@ TickSample sampleOf(double t_s, const VehiclePlant& plant, const NavState<double
   return smp;
 }
 
-/// The per-waypoint records of a waypoint run: the closest 3-D approach to the active target,
-/// one record when the guidance moves on from it (switch or finish). Counted once per leg, so
-/// several switches in quick succession each leave their own record and none goes unnoticed.
-class WaypointLedger {
- public:
-  WaypointLedger(const Path& path, double acceptance_radius_m) : path_(path), radius_m_(acceptance_radius_m) {}
-
-  /// One tick: `pos` flown to the target of `segment_before` (the active leg before the tick's
-  /// update), then the tick's `segment_after` and `finished`.
-  void tick(double t_s, const Vec3<double>& pos, int segment_before, int segment_after, bool finished) {
-    if (path_.size() < 2 || done_) {
-      return;
-    }
-    approach(pos, static_cast<std::size_t>(segment_before) + 1);
-    if (segment_after != segment_before || finished) {
-      record(t_s, static_cast<std::size_t>(segment_before) + 1);
-    }
-    for (int k = segment_before + 1; k < segment_after; ++k) {  // never: the core switches one leg a tick
-      record(t_s, static_cast<std::size_t>(k) + 1);
-    }
-    done_ = finished;
-    if (!finished) {
-      approach(pos, static_cast<std::size_t>(segment_after) + 1);
-    }
-  }
-
-  void fill(Summary& sum) const {
-    sum.waypoints = records_;
-    sum.waypoints_reached = 0;
-    sum.waypoints_passed = 0;
-    for (const WaypointRecord& r : records_) {
-      sum.waypoints_reached += r.reached ? 1 : 0;
-      sum.waypoints_passed += r.reached ? 0 : 1;
-      sum.worst_miss_m = std::isnan(sum.worst_miss_m) ? r.closest_m : std::max(sum.worst_miss_m, r.closest_m);
-    }
-  }
-
- private:
-  void approach(const Vec3<double>& pos, std::size_t target) {
-    if (target < path_.size()) {
-      closest_m_ = std::min(closest_m_, (pos - path_.position(target)).norm());
-    }
-  }
-  void record(double t_s, std::size_t target) {
-    if (target >= path_.size()) {
-      return;
-    }
-    WaypointRecord r;
-    r.index = static_cast<int>(target);
-    r.time_s = t_s;
-    r.closest_m = closest_m_;
-    r.reached = closest_m_ <= radius_m_;
-    records_.push_back(r);
-    closest_m_ = std::numeric_limits<double>::infinity();
-  }
-
-  const Path& path_;
-  double radius_m_;                 ///< acceptance radius [m]
-  double closest_m_{std::numeric_limits<double>::infinity()};  ///< closest approach to the target [m]
-  bool done_{false};                ///< the last waypoint is recorded
-  std::vector<WaypointRecord> records_;
-};
-
-/// Add the control period to the saturation times of the actuators whose command, held over
-/// it, is at its limit.
-void countSaturation(Summary& sum, const auvlos::ActuatorCommand<double>& c, double dt_s) {
-  sum.rudder_saturated_s += c.rudder_saturated ? dt_s : 0.0;
-  sum.stern_plane_saturated_s += c.stern_plane_saturated ? dt_s : 0.0;
-  sum.propeller_saturated_s += c.rpm_saturated ? dt_s : 0.0;
-}
-
 /// The outcome of a plant failure, by its cause.
 MissionStatus plantFailure(PlantStatus p) {
   switch (p) {
@@ -238,14 +120,10 @@ PlantStatus stepPlant(VehiclePlant& plant, const ActuatorCommand& cmd, const Cur
 RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
-  Path path;
-  if (s.path_source == PathSource::kPlanner) {
-    const MissionStatus plan = planPathFor(s, path);
-    if (plan != MissionStatus::kCompleted) {
-      result.status = plan;
-    }
-  } else if (s.path_source == PathSource::kWaypoints) {
-    path = waypointPath(s);
+  MissionStatus plan = MissionStatus::kCompleted;
+  const Path path = run_detail::scenarioPath(s, plan);
+  if (plan != MissionStatus::kCompleted) {
+    result.status = plan;
   }
   for (std::size_t i = 0; i < path.size(); ++i) {
     result.path_ned_m.push_back(path.position(i));
@@ -253,45 +131,23 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   RunStart start{&s, result.path_ned_m};
   observer.onStart(start);
 
-  Summary& sum = result.summary;
-  sum.scenario = s.name;
-  sum.vehicle = toString(s.vehicle.model);
-  sum.waypoints_total = path.size() > 0 ? static_cast<int>(path.size()) - 1 : 0;
+  run_detail::SummaryRecorder recorder(s, path, result.summary);
   if (s.path_source == PathSource::kPlanner && result.status != MissionStatus::kTimeLimit) {
-    sum.status = toString(result.status);  // the plan failed: nothing to fly
-    sum.exit_code = exitCode(result.status);
-    sum.final_position_error_m = (s.initial.pos_ned_m - s.planner.goal_ned_m).norm();
+    recorder.endUnflown(result.status);
     observer.onFinish(result);
     return result;
   }
 
-  IntegratorOptions io;
-  io.method = s.sim.integrator;
-  VehiclePlant plant(s.vehicle, io);
-  const auto [eta0, nu0] = initialState(s);
-  if (plant.setState(eta0, nu0) != PlantStatus::kOk) {
-    throw std::invalid_argument("initial: the plant refused the initial state");
-  }
-  CurrentModelParams cp = s.current;
-  cp.seed = s.sim.seed;
-  CurrentModel current(cp);
-  const auto mission = std::make_unique<SimMission>();  // large: on the heap
-  if (const auto refused = setUpMission(s, path, *mission)) {
-    throw std::invalid_argument(refused->key + ": " + refused->what);
-  }
+  const std::unique_ptr<VehiclePlant> plant_owner = run_detail::initialPlant(s);
+  VehiclePlant& plant = *plant_owner;
+  CurrentModel current = run_detail::currentOf(s);
+  const std::unique_ptr<SimMission> mission = run_detail::missionOf(s, path);
   NavFaultInjector nav_source(s.navigation, s.sim.seed);
 
   const double dt = s.sim.dt_s;
   const auto steps_per_log = static_cast<long>(std::max(1.0, std::round(1.0 / (s.sim.log_rate_hz * dt))));
   const auto max_steps = static_cast<long>(std::ceil(s.sim.t_max_s / dt - 1e-9));
-  TrackStats cross;
-  TrackStats vertical;
-  double flown_m = 0.0;
   MissionStatus status = MissionStatus::kTimeLimit;
-  WaypointLedger ledger(path, s.mission.guidance.switch_radius_m);
-  const bool waypoint_run = s.path_source != PathSource::kPathField;
-  int last_segment = 0;
-  bool leg_captured = false;
   const double hull_radius_m = 0.5 * s.vehicle.params.diameter_m;
   double surface_s = 0.0;  // time the hull has broken the surface, up to now [s]
   long k = 0;
@@ -302,34 +158,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     // controllers) -> commands.
     const NavState<double> nav_sample = nav_source.sample(t, navOf(plant.eta(), plant.nu()));
     const MissionOutput<double> out = mission->update(nav_sample, dt);
-    const NavCheck<double>& nav = out.navigation;
-    countNav(sum, nav, nav_source.faultActive(t));
+    recorder.tick(t, pos, out, nav_source.faultActive(t));
     const ActuatorCommand cmd = plantCommand(out.command);
-    const int segment = static_cast<int>(out.guidance.segment);
     const bool finished = out.guidance.finished;
-    const bool switched = segment != last_segment;
-    if (waypoint_run) {
-      ledger.tick(t, pos, last_segment, segment, finished);
-    }
-    last_segment = segment;
-    const double y_e = out.guidance.cross_track_m;
-    const double z_e = out.guidance.vertical_track_m;
-    // Capture is re-armed on every leg: a corner's transient (the new leg's cross-track at the
-    // switch) is the path's geometry, not a tracking error; from the leg's capture on, every
-    // tick counts, overshoots included.
-    // Re-armed too when a jumped navigation track is taken over: the guidance re-captures.
-    leg_captured = leg_captured && !switched && nav.health != NavHealth::kJumpAccepted;
-    if (!leg_captured && std::fabs(y_e) < s.capture_m && std::fabs(z_e) < s.capture_m) {
-      leg_captured = true;
-      if (!sum.captured) {
-        sum.captured = true;
-        sum.capture_time_s = t;
-      }
-    }
-    if (leg_captured && !finished) {
-      cross.add(y_e);
-      vertical.add(z_e);
-    }
     bool last = true;
     if (finished) {
       status = MissionStatus::kCompleted;
@@ -346,20 +177,10 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       observer.onSample(sampleOf(t, plant, nav_sample, out));
     }
     if (last) {
-      sum.sim_time_s = t;
-      if (waypoint_run) {
-        ledger.fill(sum);
-      } else {
-        sum.waypoints_reached = finished ? 1 : 0;
-      }
-      if (s.path_source == PathSource::kPathField) {
-        sum.final_position_error_m = std::hypot(y_e, z_e);
-      } else {
-        sum.final_position_error_m = (pos - path.position(path.size() - 1)).norm();
-      }
+      recorder.endAtTick(t, pos, out);
       break;
     }
-    countSaturation(sum, out.command, dt);
+    recorder.step(out.command, dt);
     const Current c = current.sample(dt);
     const PlantStatus plant_status = stepPlant(plant, cmd, c, dt);
     const double z_next = plant.eta()[2];
@@ -374,26 +195,13 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       status = plant_status != PlantStatus::kOk ? plantFailure(plant_status)
                : surfaced                        ? MissionStatus::kSurfaced
                                                  : MissionStatus::kGrounded;
-      sum.sim_time_s = plant_status == PlantStatus::kOk ? t + dt : t;
-      if (waypoint_run) {
-        ledger.fill(sum);
-      }
-      sum.final_position_error_m = path.size() > 0 ? (pos - path.position(path.size() - 1)).norm() : std::hypot(y_e, z_e);
+      recorder.endInStep(plant_status == PlantStatus::kOk ? t + dt : t, pos, out);
       break;
     }
-    flown_m += (plant.eta().head<3>() - pos).norm();
+    recorder.moved((plant.eta().head<3>() - pos).norm());
   }
   result.status = status;
-  sum.status = toString(status);
-  sum.reached = status == MissionStatus::kCompleted;
-  sum.exit_code = exitCode(status);
-  sum.path_length_m = flown_m;
-  sum.cross_track_rms_m = cross.rms();
-  sum.cross_track_max_m = cross.max();
-  sum.vertical_track_rms_m = vertical.rms();
-  sum.vertical_track_max_m = vertical.max();
-  sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  sum.real_time_factor = sum.wall_time_s > 0.0 ? sum.sim_time_s / sum.wall_time_s : 0.0;
+  recorder.finish(status, wall_start);
   observer.onFinish(result);
   return result;
 }
