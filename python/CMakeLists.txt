@@ -40,6 +40,10 @@ pybind11_add_module(auvlos_python MODULE NO_EXTRAS
   src/module.cpp
   src/convert.cpp
   src/sim_bindings.cpp
+  src/scenario_bindings.cpp
+  src/run_bindings.cpp
+  src/campaign_bindings.cpp
+  src/log_arrays.cpp
   src/plant_bindings.cpp
   src/core_bindings.cpp)
 set_target_properties(auvlos_python PROPERTIES OUTPUT_NAME auvlos
