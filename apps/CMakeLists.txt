@@ -19,6 +19,15 @@ function(auvlos_tool target)
   endforeach()
 endfunction()
 
+# What only the host tools share (apps/common): their exit codes, the guarded main, the
+# command-line handling and starting the plot scripts. Not part of the simulator library, and
+# not installed: a program using auvlos::sim has its own main.
+if(TARGET auvlos::sim AND AUVLOS_BUILD_APPS)
+  add_library(auvlos_tool_common STATIC common/spawn.cpp)
+  target_link_libraries(auvlos_tool_common PUBLIC auvlos::sim)
+  auvlos_set_warnings(auvlos_tool_common)
+endif()
+
 file(GLOB AUVLOS_APP_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS AUVLOS_APP_DIRS)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

@@ -15,15 +15,15 @@
 #include <CLI/CLI.hpp>
 
 #include "../common/cli_parse.hpp"
+#include "../common/exit_codes.hpp"
 #include "../common/plot_script.hpp"
+#include "../common/spawn.hpp"
+#include "../common/tool_main.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
-#include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
-#include "auvlos/sim/log/spawn.hpp"
 #include "auvlos/sim/log/summary.hpp"
-#include "auvlos/sim/log/tool_main.hpp"
 #include "auvlos/sim/plant/performance.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"

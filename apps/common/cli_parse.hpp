@@ -9,9 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
-#include "auvlos/sim/log/tool_main.hpp"
+#include "exit_codes.hpp"
+#include "tool_main.hpp"
 
 namespace auvlos::apps {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <system_error>
 
-#include "auvlos/sim/log/spawn.hpp"
-#include "auvlos/sim/log/tool_main.hpp"
+#include "spawn.hpp"
+#include "tool_main.hpp"
 
 namespace auvlos::apps {
 

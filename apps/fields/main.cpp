@@ -33,13 +33,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../common/exit_codes.hpp"
 #include "auvlos/field/landmark_field.hpp"
 #include "auvlos/field/line_field.hpp"
 #include "auvlos/field/potential_field.hpp"
 #include "auvlos/field/potential_terms.hpp"
 #include "auvlos/planner/field_planner.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
-#include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
 #include "auvlos/status.hpp"
 #include "auvlos/types.hpp"

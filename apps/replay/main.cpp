@@ -13,10 +13,10 @@
 #include <CLI/CLI.hpp>
 
 #include "../common/cli_parse.hpp"
-#include "auvlos/sim/log/exit_codes.hpp"
+#include "../common/exit_codes.hpp"
+#include "../common/tool_main.hpp"
 #include "auvlos/sim/log/output_dir.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
-#include "auvlos/sim/log/tool_main.hpp"
 #include "auvlos/sim/replay/navlog.hpp"
 #include "auvlos/sim/replay/replay.hpp"
 #include "auvlos/sim/scenario/loader.hpp"

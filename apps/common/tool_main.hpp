@@ -8,8 +8,8 @@
 #include <new>
 #include <string>
 
-#include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/safe_name.hpp"
+#include "exit_codes.hpp"
 
 namespace auvlos::sim {
 

@@ -1,6 +1,6 @@
 /// @file
 /// posix_spawn + waitpid: helper programs started with an argument vector, never a shell.
-#include "auvlos/sim/log/spawn.hpp"
+#include "spawn.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
