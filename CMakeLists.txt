@@ -31,6 +31,7 @@ option(AUVLOS_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(AUVLOS_HEADER_CHECK "With the tests: compile every public header on its own" ON)
 option(AUVLOS_INSTALL "Generate the install rules" ${AUVLOS_TOP_LEVEL})
 option(AUVLOS_WERROR "Treat warnings on auvlos's own targets as errors" OFF)
+option(AUVLOS_ASSERTS "Check AUVLOS_ASSERT in this build: print and abort (host test builds; include/auvlos/config.hpp)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 # The fuzzers and the code they cover are built with libFuzzer's coverage hooks, which only a
@@ -58,6 +59,13 @@ target_include_directories(auvlos_core INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(auvlos_core INTERFACE Eigen3::Eigen)
+if(AUVLOS_ASSERTS)
+  if(CMAKE_CROSSCOMPILING)
+    message(FATAL_ERROR "AUVLOS_ASSERTS is for host test builds; firmware routes AUVLOS_ASSERT itself (config.hpp)")
+  endif()
+  # In the build tree only: an installed auvlos compiles its assertions out, as it always did.
+  target_compile_definitions(auvlos_core INTERFACE $<BUILD_INTERFACE:AUVLOS_ASSERT_ABORT>)
+endif()
 
 # --- auvlos::c: the C API (include/auvlos/auvlos.h), a small static library over the core ---
 # Built in every build, host and cross. auvlos_real_t is float with AUVLOS_C_FLOAT, double
