@@ -73,7 +73,7 @@ static void flyMission(void) {
       last_segment = out.segment;
     }
     switches += out.switched;
-    /* V_e is non-increasing on a leg for the kinematic vehicle (design.md, "Guidance"). */
+    /* V_e is non-increasing on a leg for the kinematic vehicle (docs/architecture.md, "Lyapunov and divergence monitors"). */
     if (!out.switched && prev_ve >= 0.0 && (double)out.lyapunov_m2 > prev_ve * (1.0 + 1e-9) + 1e-9) {
       ve_increased = 1;
     }

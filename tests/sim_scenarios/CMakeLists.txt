@@ -23,8 +23,8 @@ endfunction()
 auvlos_scenario_test(three_wp 0 "vehicle=remus100" "reached=true" "waypoints_reached=3" "waypoints_passed=0" "cross_track_rms_m<3" "cross_track_max_m<10"
                      "vertical_track_max_m<0.5" "final_position_error_m<0.5")
 # The torpedo: its fins allocated as (delta_r, -delta_r, -delta_s, delta_s) make the REMUS 100's
-# side force and moments without its fin drag (torpedo.md: full-rudder turn 3.40 against 3.35
-# deg/s), so the same mission flown with the same gains meets the same bounds.
+# side force and moments without its fin drag (docs/simulator.md, "Measured figures": full-rudder
+# turn 3.40 against 3.35 deg/s), so the same mission flown with the same gains meets the same bounds.
 auvlos_scenario_test(three_wp_torpedo 0 "vehicle=torpedo" "reached=true" "waypoints_reached=3" "waypoints_passed=0" "cross_track_rms_m<3"
                      "cross_track_max_m<10" "vertical_track_max_m<0.5" "final_position_error_m<0.5")
 # A 2.5 m, 0.3 m hull with the published (unscaled) fins turns at 15 deg rudder on a radius of

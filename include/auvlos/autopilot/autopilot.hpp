@@ -3,7 +3,7 @@
 /// depth-hold outer loop) and surge speed, from an attitude reference and a navigation state
 /// to saturated actuator commands. Allocation-free; float and double.
 ///
-/// Pipeline (design.md, "Data flow"): reference + navigation -> [depth hold -> theta_d] ->
+/// Pipeline (docs/architecture.md, "One tick"): reference + navigation -> [depth hold -> theta_d] ->
 /// heading law -> pitch SMC -> speed controller -> commands. Each stage is a controller of
 /// `include/auvlos/control/`; this class only selects and chains them.
 ///

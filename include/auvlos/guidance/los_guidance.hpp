@@ -3,7 +3,7 @@
 /// commands (plain, integral or adaptive LOS per axis), waypoint switching, a Lyapunov
 /// monitor and a divergence monitor. Allocation-free; float and double.
 ///
-/// References: [1] seed eq. (6)-(10b) and Algorithm 1 (corrected as in design.md);
+/// References: [1] seed eq. (6)-(10b) and Algorithm 1 (corrected as in docs/architecture.md);
 /// [2] Breivik & Fossen (2005); [3] Fossen (2021), §12.4; [4] Børhaug et al. (2008);
 /// [5] Fossen (2023), ALOS; [6] Fossen & Aguiar (2024), 3-D ALOS.
 ///

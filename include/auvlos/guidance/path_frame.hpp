@@ -13,7 +13,7 @@
 ///  - ned_R_path = Rz(pi_h) Ry(pi_v). With Ry of `auvlos/math/rotation.hpp`,
 ///    Ry(t) [1 0 0]^T = [cos t, 0, -sin t]^T, hence ned_R_path [1 0 0]^T =
 ///    [cos pi_h cos pi_v, sin pi_h cos pi_v, -sin pi_v]^T = delta / |delta|: the path's forward
-///    axis lies on the segment. design.md and this geometry agree; the seed's
+///    axis lies on the segment. docs/architecture.md and this geometry agree; the seed's
 ///    "rotation about the z- and x-axes" is read as z and y.
 ///  - Errors eps = ned_R_path^T (p - w_k) = [x_e, y_e, z_e]: along-track (> 0 ahead of w_k),
 ///    cross-track (> 0 to starboard of the path), vertical-track (> 0 below the path).
@@ -43,7 +43,7 @@ struct PathErrors {
 
 /// Azimuth and elevation of a segment direction.
 /// @param delta_ned w_{k+1} - w_k in NED [m]
-/// @note Fossen & Aguiar (2024), eq. for pi_h and pi_v; design.md "Guidance".
+/// @note Fossen & Aguiar (2024), eq. for pi_h and pi_v; docs/architecture.md, "Path frame".
 template <class T>
 PathAngles<T> pathAngles(const Vec3<T>& delta_ned) noexcept {
   static_assert(kIsScalar<T>, "auvlos: scalar must be float or double");

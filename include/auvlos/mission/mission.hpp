@@ -3,7 +3,7 @@
 /// at its control rate, what the simulator, the replay tool, the C API and the benchmarks run.
 /// Allocation-free, noexcept, float and double.
 ///
-/// One tick (design.md, "Data flow"):
+/// One tick (docs/architecture.md, "One tick"):
 ///   navigation sample -> NavMonitor (non-finite, stale, jump: use, dead-reckon or hold)
 ///   -> path source: LOS guidance over a waypoint path (LosGuidance), or a straight-line or
 ///      orbit vector field (LineField, OrbitField; course -> heading with the crab angle)

@@ -1,6 +1,6 @@
 /// @file
 /// The navigation state one guidance-and-control tick needs, as a navigation filter delivers
-/// it. The bottom of the data flow (design.md): guidance, control and the navigation-health
+/// it. The bottom of the data flow (docs/architecture.md): guidance, control and the navigation-health
 /// check all read it; it depends on nothing above it.
 #pragma once
 

@@ -108,7 +108,7 @@ TorpedoState cruising(double u, double rpm) {
 TEST_CASE("the torpedo reproduces every rate of the default-hull reference rows", "[plant][torpedo]") {
   const std::vector<Row> rows = readReferenceRows("torpedo-dynamics-sample.csv");
   REQUIRE(rows.size() == 100);
-  // What the rows exercise (torpedo.md): currents, braking, n at its limit, independent fins.
+  // What the rows exercise (the published torpedo's reference rows): currents, braking, n at its limit, independent fins.
   int braking = 0;
   int at_rpm_limit = 0;
   int current = 0;
@@ -182,7 +182,7 @@ TEST_CASE("the torpedo allocation on the published fins is REMUS's rudder and st
   CHECK(allocate(torpedo, ActuatorCommand{1.0, 0.0, 0.0}).fin_rad[1] == -torpedo.params.fins[1].limit_rad);
 
   // With these fin states the forces are REMUS's except X, which lacks REMUS's fin drag
-  // X_r + X_s = −½ρ U_rh² A_r CL_r δ_r² − ½ρ U_rv² A_s CL_s δ_s² (remus100.md eq. 10):
+  // X_r + X_s = −½ρ U_rh² A_r CL_r δ_r² − ½ρ U_rv² A_s CL_s δ_s² (the REMUS 100's fin forces, remus100.hpp [2]):
   // ν̇_torpedo − ν̇_remus = −M⁻¹ e_1 (X_r + X_s), and the roll moments cancel.
   TorpedoState t = cruising(1.5, 1000.0);
   t.nu << 1.5, 0.05, -0.03, 0.01, 0.02, -0.04;

@@ -1,6 +1,7 @@
 // Tests of the run-time vehicle (vehicle.hpp): the allocation path from the autopilot's
 // generalised command to each vehicle's actuators, the actuator readout, and the published
-// steady-state figures of the torpedo flown through it (torpedo.md, "Known behaviour").
+// steady-state figures of the torpedo flown through it (the Python Vehicle Simulator's;
+// docs/simulator.md, "Measured figures").
 #include <cmath>
 #include <cstdio>
 
@@ -118,15 +119,17 @@ TEST_CASE("the torpedo's fins follow the allocation and read back as the general
 }
 
 TEST_CASE("the torpedo's steady surge speed is the published one", "[plant][vehicle]") {
-  // torpedo.md: 777 rpm -> 1.2997 m/s, 1525 rpm -> 2.554 m/s with the fins at zero (50 Hz
-  // Euler there, RK4 here: the steady state does not depend on the integrator).
+  // The Python Vehicle Simulator's published torpedo: 777 rpm -> 1.2997 m/s, 1525 rpm -> 2.554 m/s
+  // with the fins at zero (50 Hz Euler there, RK4 here: the steady state does not depend on the
+  // integrator).
   CHECK_THAT(fly(configOf(VehicleModel::kTorpedo), ActuatorCommand{0.0, 0.0, 777.0}).speed_mps, WithinAbs(1.2997, 5e-4));
   CHECK_THAT(fly(configOf(VehicleModel::kTorpedo), ActuatorCommand{0.0, 0.0, 1525.0}).speed_mps, WithinAbs(2.554, 5e-3));
 }
 
 TEST_CASE("the torpedo's full-rudder turn is the published one", "[plant][vehicle]") {
-  // torpedo.md: fins 1 and 2 at +15 and -15 deg (delta_r = 15 deg), 777 rpm: U = 1.291 m/s,
-  // r = 3.40 deg/s, radius 21.7 m, phi = 0.71 deg; to starboard (r > 0).
+  // The Python Vehicle Simulator's published torpedo: fins 1 and 2 at +15 and -15 deg
+  // (delta_r = 15 deg), 777 rpm: U = 1.291 m/s, r = 3.40 deg/s, radius 21.7 m, phi = 0.71 deg;
+  // to starboard (r > 0).
   const Steady t = fly(configOf(VehicleModel::kTorpedo), ActuatorCommand{15.0 * kDegToRad, 0.0, 777.0});
   CHECK_THAT(t.speed_mps, WithinAbs(1.291, 0.005));
   CHECK_THAT(t.yaw_rate_dps, WithinAbs(3.40, 0.02));

@@ -25,7 +25,7 @@ namespace auvlos::sim {
 /// Longest plant integration step [s]. RK4 on a first-order lag of time constant tau is stable
 /// for h < 2.785 tau (its stability interval on the real axis); the fastest state is the fin
 /// lag, tau = 0.1 s (remus100.hpp), so 0.05 s keeps h / tau = 0.5, well inside, also for the
-/// yaw mode (T_yaw = 1 s, remus100.md).
+/// yaw mode (T_yaw = 1 s, remus100.hpp).
 inline constexpr double kMaxPlantStep_s = 0.05;
 
 /// How long the hull may break the surface (its centre less than a hull radius deep) before
