@@ -8,6 +8,9 @@ include(Catch)
 # compiled once per executable instead of once per file, which halves the suite's build time.
 # So helpers in a test file's anonymous namespace must not share a name with another file's
 # of the same folder; shared ones go to the folder's *_support.hpp.
+# Once linked, its test names are checked (cmake/check_test_names.cmake: a name ctest cannot
+# pass back to Catch2 fails the build), and each ctest entry runs its case with
+# `--warn NoTests`: an entry whose name matches no test case fails instead of passing empty.
 function(auvlos_add_catch_test name)
   cmake_parse_arguments(ARG "NO_UNITY" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -17,6 +20,10 @@ function(auvlos_add_catch_test name)
   target_link_libraries(${name} PRIVATE auvlos::core Catch2::Catch2WithMain ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   auvlos_set_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: "
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:${name}>
+            -P ${PROJECT_SOURCE_DIR}/cmake/check_test_names.cmake
+    VERBATIM)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
     PROPERTIES ENVIRONMENT "AUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

@@ -2,7 +2,9 @@
 # tests/<area>/test_x.cpp. Each first-level folder becomes one Catch2 executable
 # `test_<area>` from its test_*.cpp files, unless the folder has its own CMakeLists.txt.
 # Tests under tests/sim link auvlos::sim. Files in tests/support are shared helpers.
-# Test names must not contain square brackets or commas (Catch2 test-spec syntax).
+# Catch2 test names must not contain ; (CMake's list separator: ctest would get two entries
+# that run nothing) nor \ " * (test-spec syntax the discovery does not escape; it escapes
+# , [ ]): cmake/check_test_names.cmake refuses them when the test executable is built.
 find_package(Catch2 2.13 REQUIRED)
 include(AuvlosTesting)
 

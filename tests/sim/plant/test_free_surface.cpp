@@ -122,7 +122,7 @@ TEST_CASE("out of the water the propeller pushes nothing and the rudder turns no
   CHECK(a.nu(5) == b.nu(5));
 }
 
-TEST_CASE("out of the water the torpedo's fins lift nothing; under water they do", "[plant][surface][torpedo]") {
+TEST_CASE("out of the water the torpedo's fins lift nothing and under water they do", "[plant][surface][torpedo]") {
   const auto model = auvlos::sim::makeTorpedo();
   auvlos::sim::TorpedoState x;
   x.nu(0) = 1.3;
