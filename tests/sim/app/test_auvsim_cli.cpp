@@ -2,6 +2,7 @@
 // overrides, and a byte-identical log for the same scenario and seed.
 #include <catch2/catch.hpp>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -292,4 +293,109 @@ TEST_CASE("the summary JSON is valid for names with quotes backslashes and non-A
   CHECK(summary.at("status") == "time_limit");
   CHECK(summary.at("capture_time_s").is_null());
   CHECK(summary.at("exit_code") == 1);
+}
+
+// --- output switches and signals -----------------------------------------------------------------
+
+TEST_CASE("auvsim --no-csv and --no-summary leave out their file and keep an earlier one as it was", "[auvsim]") {
+  const std::string dir = freshDir("switches");
+  const std::string scenario = sourceDir() + "/scenarios/three_wp.yaml";
+  const std::vector<std::string> quick{"--no-plots", "--set", "sim.t_max_s=20"};
+  // --no-csv: the summary is written (and printed), an earlier log.csv is neither replaced nor removed.
+  std::filesystem::create_directories(dir + "/a");
+  std::ofstream(dir + "/a/log.csv") << "earlier\n";
+  std::vector<std::string> args{scenario, "--out", dir + "/a", "--no-csv"};
+  args.insert(args.end(), quick.begin(), quick.end());
+  const Run no_csv = auvsimArgs(args);
+  CHECK(no_csv.exit_code == 1);  // 20 s: the time limit
+  CHECK(readAll(dir + "/a/log.csv") == "earlier\n");
+  CHECK(nlohmann::json::parse(readAll(dir + "/a/summary.json")).at("status") == "time_limit");
+  CHECK_THAT(no_csv.out, Catch::Matchers::Contains("time_limit"));
+  // --no-summary: the log is written, an earlier summary.json stays; the summary is still printed.
+  std::filesystem::create_directories(dir + "/b");
+  std::ofstream(dir + "/b/summary.json") << "earlier\n";
+  args = {scenario, "--out", dir + "/b", "--no-summary"};
+  args.insert(args.end(), quick.begin(), quick.end());
+  const Run no_summary = auvsimArgs(args);
+  CHECK(no_summary.exit_code == 1);
+  CHECK(readAll(dir + "/b/summary.json") == "earlier\n");
+  CHECK(readAll(dir + "/b/log.csv").rfind("t_s,x_m,", 0) == 0);
+  CHECK_THAT(no_summary.out, Catch::Matchers::Contains("time_limit"));
+  // Both: nothing to write, so no output folder is made at all; the summary is printed.
+  args = {scenario, "--out", dir + "/c", "--no-csv", "--no-summary"};
+  args.insert(args.end(), quick.begin(), quick.end());
+  const Run neither = auvsimArgs(args);
+  CHECK(neither.exit_code == 1);
+  CHECK_FALSE(std::filesystem::exists(dir + "/c"));
+  CHECK_THAT(neither.out, Catch::Matchers::Contains("time_limit"));
+}
+
+namespace {
+
+/// auvsim started in the background on a scenario far longer than the test, its output in files.
+struct Background {
+  pid_t pid{0};
+  std::string err_path;
+};
+
+Background startAuvsim(const std::vector<std::string>& args, const std::string& err_path) {
+  std::vector<std::string> all{AUVSIM_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (const std::string& a : all) {
+    argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  REQUIRE(::posix_spawn_file_actions_init(&actions) == 0);
+  ::posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  ::posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  Background b;
+  b.err_path = err_path;
+  const int spawned = ::posix_spawn(&b.pid, argv[0], &actions, nullptr, argv.data(), environ);
+  ::posix_spawn_file_actions_destroy(&actions);
+  REQUIRE(spawned == 0);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("SIGINT and SIGTERM stop a run with exit 1 and write no log or summary", "[auvsim][signal]") {
+  // One 1000 km leg at 1.3 m/s: 770,000 s to fly, 3.9e7 ticks of 0.02 s (tens of seconds of CPU
+  // at about 1 us a tick), so the run is in its loop when the signal comes. The signal is sent
+  // once scenario.json exists (written as the loop starts). Had auvsim not stopped on it, the run
+  // would end much later at its time limit (exit 1 too) with a log and a summary, and without
+  // the message: the checks below tell the two apart.
+  const std::string dir = freshDir("signal");
+  std::ofstream(dir + "/long.yaml") << "name: long_leg\nwaypoints: [[0, 0, 5], [1000000, 0, 5]]\n"
+                                       "sim: {t_max_s: 800000, log_rate_hz: 1}\n";
+  for (const int sig : {SIGINT, SIGTERM}) {
+    CAPTURE(sig);
+    const std::string out = dir + "/out" + std::to_string(sig);
+    std::filesystem::create_directories(out);
+    std::ofstream(out + "/log.csv") << "earlier\n";
+    std::ofstream(out + "/summary.json") << "earlier\n";
+    const Background run = startAuvsim({dir + "/long.yaml", "--out", out, "--quiet"}, dir + "/err.txt");
+    int status = 0;
+    bool exited = false;
+    for (int i = 0; i < 3000 && !std::filesystem::exists(out + "/scenario.json"); ++i) {  // up to 30 s
+      if (::waitpid(run.pid, &status, WNOHANG) == run.pid) {
+        exited = true;
+        break;
+      }
+      ::usleep(10000);
+    }
+    REQUIRE_FALSE(exited);
+    REQUIRE(std::filesystem::exists(out + "/scenario.json"));
+    REQUIRE(::kill(run.pid, sig) == 0);
+    REQUIRE(::waitpid(run.pid, &status, 0) == run.pid);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(readAll(run.err_path) == "auvsim: interrupted; no log written\n");
+    CHECK(readAll(out + "/log.csv") == "earlier\n");
+    CHECK(readAll(out + "/summary.json") == "earlier\n");
+    for (const auto& entry : std::filesystem::directory_iterator(out)) {
+      CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);  // no temporary left
+    }
+  }
 }
