@@ -1,5 +1,6 @@
 /* C99 test of the auvlos C API: a kinematic vehicle flies a three-leg mission (it turns and
- * pitches exactly as commanded, at the commanded speed), then the statuses of bad input.
+ * pitches exactly as commanded, at the commanded speed), then the statuses of bad input, the
+ * divergence monitor's windows, a line vector field, and the size checks of auvlos_init.
  * Expected values come from the geometry of the mission and from the API's contract, not
  * from the library's own output. Exit status 0 when every check passes. */
 #include <math.h>
@@ -249,10 +250,108 @@ static void monitorWindows(void) {
   CHECK(auvlos_set_params(&s, &p) != AUVLOS_OK);
 }
 
+/* A line field through the C API: the kinematic vehicle starts 20 m west of a line running
+ * north through (0, 20) at 8 m depth and flies its vector field (Nelson et al. 2007): course
+ * chi_q - chi_inf (2/pi) atan(k e), 30 deg off the line at the start (chi_inf = 60 deg,
+ * k e = 0.05 x 20 = 1), less as it closes. The mission finishes once length_m = 200 m has been
+ * flown (the distance between the positions fed, along_track_m): at 0.13 m per 0.1 s tick, on
+ * tick 1539. By then it is on the line, at its depth, and north of the start by the 200 m less
+ * what the approach cost: a step at angle phi off north gains cos(phi) of its length, losing
+ * (1 - cos phi) = tan(phi/2) sin(phi) per metre closed, at most tan(15 deg) x 20 m = 5.4 m for
+ * the 20 m across, and at most the 3 m of the descent from 5 m to 8 m. Bad input leaves the
+ * field being followed as it was (compared with a twin that never saw it). */
+static void flyLine(void) {
+  auvlos_state_t s, twin;
+  auvlos_output_t out, a, b;
+  auvlos_nav_t nav;
+  double x = 0.0, y = 0.0, z = 5.0, psi = 0.0, theta = 0.0;
+  int finished_at = -1, held_heading = 1;
+  unsigned k;
+  auvlos_status_t st;
+
+  CHECK(auvlos_start_line(NULL, 0, 20, 8, 0, 200) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_init(&s) == AUVLOS_OK);
+  CHECK(auvlos_init(&twin) == AUVLOS_OK);
+  CHECK(auvlos_start_line(&s, 0, 20, 8, 0, 200) == AUVLOS_OK);
+  CHECK(auvlos_start_line(&twin, 0, 20, 8, 0, 200) == AUVLOS_OK);
+  /* Refused: the field of s stays the line above. */
+  CHECK(auvlos_start_line(&s, (auvlos_real_t)NAN, 20, 8, 0, 200) == AUVLOS_NON_FINITE_INPUT);
+  CHECK(auvlos_start_line(&s, 0, 20, 8, (auvlos_real_t)INFINITY, 200) == AUVLOS_NON_FINITE_INPUT);
+  CHECK(auvlos_start_line(&s, 0, 20, 8, 0, 0) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_start_line(&s, 0, 20, 8, 0, -5) == AUVLOS_INVALID_PARAMETER);
+  nav = navAt(x, y, z, psi);
+  CHECK(auvlos_step(&s, &nav, kDt, &a) == AUVLOS_OK);
+  CHECK(auvlos_step(&twin, &nav, kDt, &b) == AUVLOS_OK);
+  CHECK(a.heading_cmd_rad == b.heading_cmd_rad && a.rudder_rad == b.rudder_rad && a.depth_cmd_m == b.depth_cmd_m);
+  /* 20 m to port of a north-going line: the field steers east, towards it (heading in (0, pi/2]). */
+  CHECK(a.heading_cmd_rad > 0 && (double)a.heading_cmd_rad <= 1.5707963267948966 + 1e-6);
+  CHECK(fabs((double)a.cross_track_m + 20.0) < 1e-4);
+
+  for (k = 0; k < 4000 && finished_at < 0; ++k) {
+    nav = navAt(x, y, z, psi);
+    nav.pitch_rad = (auvlos_real_t)theta;
+    st = auvlos_step(&s, &nav, kDt, &out);
+    CHECK(st == out.status);
+    CHECK(out.status == AUVLOS_OK || out.status == AUVLOS_FINISHED);
+    held_heading &= isfinite((double)out.heading_cmd_rad);
+    if (out.status == AUVLOS_FINISHED) {
+      finished_at = (int)k;
+      printf("line: finished on tick %d at (%.3f, %.3f, %.3f), %.4f m flown\n", finished_at, x, y, z,
+             (double)out.along_track_m);
+      break;
+    }
+    psi = (double)out.heading_cmd_rad;
+    theta = (double)out.los_pitch_cmd_rad;
+    x += (double)out.speed_cmd_mps * cos(psi) * cos(theta) * (double)kDt;
+    y += (double)out.speed_cmd_mps * sin(psi) * cos(theta) * (double)kDt;
+    z -= (double)out.speed_cmd_mps * sin(theta) * (double)kDt;
+  }
+  CHECK(held_heading);
+  CHECK(out.finished == 1);
+  CHECK(finished_at >= 1537 && finished_at <= 1539); /* 200 m / 0.13 m per tick = 1538.5 */
+  CHECK((double)out.along_track_m >= 200.0 && (double)out.along_track_m < 200.0 + 0.13 + 1e-6);
+  CHECK(fabs(y - 20.0) < 0.5); /* on the line */
+  CHECK(fabs(z - 8.0) < 0.5);  /* at its depth */
+  CHECK(x <= 200.0 && x > 200.0 - 5.4 - 3.0);
+}
+
+/* auvlos_init refuses a state or scalar of another size than the library's (a caller built
+ * against another auvlos.h or the other AUVLOS_C_USE_FLOAT), touching nothing: a zeroed state
+ * stays not initialised, an initialised one keeps its path and controllers. */
+static void initSizeChecks(void) {
+  auvlos_state_t s, twin;
+  auvlos_output_t a, b;
+  auvlos_nav_t nav = navAt(12, 3, 6, 0.1);
+  const size_t other_real = sizeof(auvlos_real_t) == sizeof(double) ? sizeof(float) : sizeof(double);
+  memset(&s, 0, sizeof s);
+  CHECK(auvlos_init_checked(&s, sizeof s - 1, sizeof(auvlos_real_t)) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_init_checked(&s, sizeof s + 8, sizeof(auvlos_real_t)) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_init_checked(&s, sizeof s, other_real) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_init_checked(NULL, sizeof s, sizeof(auvlos_real_t)) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_step(&s, &nav, kDt, &a) == AUVLOS_NOT_INITIALIZED);
+  CHECK(auvlos_start(&s) == AUVLOS_NOT_INITIALIZED);
+  CHECK(auvlos_start_line(&s, 0, 0, 5, 0, 100) == AUVLOS_NOT_INITIALIZED);
+
+  CHECK(auvlos_init(&s) == AUVLOS_OK);
+  CHECK(auvlos_init(&twin) == AUVLOS_OK);
+  CHECK(setUpMission(&s) == AUVLOS_OK);
+  CHECK(setUpMission(&twin) == AUVLOS_OK);
+  CHECK(auvlos_step(&s, &nav, kDt, &a) == AUVLOS_OK);
+  CHECK(auvlos_step(&twin, &nav, kDt, &b) == AUVLOS_OK);
+  CHECK(auvlos_init_checked(&s, sizeof s - 1, sizeof(auvlos_real_t)) == AUVLOS_INVALID_PARAMETER);
+  CHECK(auvlos_init_checked(&s, sizeof s, other_real) == AUVLOS_INVALID_PARAMETER);
+  nav = navAt(12.2, 3.1, 6, 0.05);
+  CHECK(auvlos_step(&s, &nav, kDt, &a) == AUVLOS_OK);
+  CHECK(auvlos_step(&twin, &nav, kDt, &b) == AUVLOS_OK);
+  CHECK(memcmp(&a, &b, sizeof a) == 0);
+}
+
 int main(void) {
   flyMission();
   badInput();
   monitorWindows();
+  flyLine();
+  initSizeChecks();
   printf("capi_mission: %d passed, %d failed\n", g_passed, g_failed);
   return g_failed == 0 ? 0 : 1;
 }

@@ -1,7 +1,8 @@
 // One mission, every front end: a scenario flown by the simulator, replayed by the replay
 // library from the simulator's own CSV log, and fed tick by tick through the C API, must give
 // the same actuator commands bit for bit. Once with navigation faults (the navigation check
-// holds, dead-reckons and accepts a jumped track), once with an orbit vector field.
+// holds, dead-reckons and accepts a jumped track), once with an orbit and once with a line
+// vector field.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -80,10 +81,14 @@ void flyThreeWays(const std::string& scenario_file, const std::vector<std::strin
               AUVLOS_OK);
     }
     REQUIRE(auvlos_start(&state) == AUVLOS_OK);
-  } else {
+  } else if (s.path_field.shape == FieldShape::kOrbit) {
     const PathFieldConfig& f = s.path_field;
     REQUIRE(auvlos_start_orbit(&state, f.origin_ned_m.x(), f.origin_ned_m.y(), f.depth_m, f.radius_m,
                                f.clockwise ? 1 : 0, f.length_m) == AUVLOS_OK);
+  } else {
+    const PathFieldConfig& f = s.path_field;
+    REQUIRE(auvlos_start_line(&state, f.origin_ned_m.x(), f.origin_ned_m.y(), f.depth_m, f.course_rad, f.length_m) ==
+            AUVLOS_OK);
   }
 
   int held = 0;
@@ -123,4 +128,12 @@ TEST_CASE("the simulator the replay tool and the C API give the same commands wi
 TEST_CASE("the simulator the replay tool and the C API give the same commands on an orbit field",
           "[capi][mission][replay]") {
   flyThreeWays("orbit_field.yaml", {"sim.t_max_s=120"});
+}
+
+TEST_CASE("the simulator the replay tool and the C API give the same commands on a line field",
+          "[capi][mission][replay]") {
+  // The orbit scenario's start (30 m outside the circle) and depth, a line field instead: a
+  // line through the circle's centre at course 30 deg, approached from 110 m west of it.
+  flyThreeWays("orbit_field.yaml", {"path_field.shape=line", "path_field.course_deg=30", "path_field.k=0.05",
+                                    "path_field.length_m=150", "sim.t_max_s=120"});
 }
