@@ -11,8 +11,11 @@
 #   fuzz      short runs of the fuzz targets
 #
 # Installs the missing Debian packages first (cmake/deps.sh all), stops at the first stage
-# that fails, and ends with one line `check: N passed, 0 failed` that adds up the ctest
-# counts of all stages. Build trees go to $AUVLOS_BUILD_ROOT/<preset> (default build/).
+# that fails, and ends with one line `check: N passed, M failed, K skipped` that adds up the
+# tests of all stages, counted one by one from ctest's result lines (ctest's own "passed"
+# counts a skipped test as passed). A skipped test fails the stage when every package of
+# cmake/deps.sh is installed: then nothing it needs is missing, so it should have run.
+# Build trees go to $AUVLOS_BUILD_ROOT/<preset> (default build/).
 # Set AUVLOS_SKIP_DEPS=1 to skip the package step, AUVLOS_JOBS to change -j2.
 set -euo pipefail
 
@@ -23,12 +26,15 @@ ALL_STAGES=(release asan firmware static fuzz)
 
 TOTAL_PASSED=0
 TOTAL_FAILED=0
+TOTAL_SKIPPED=0
 CURRENT_STAGE=""
+MISSING_PACKAGES=""  # of cmake/deps.sh all, known after the package step
 
 say() { printf 'check: %s\n' "$*"; }
+totals() { printf 'check: %d passed, %d failed, %d skipped\n' "$TOTAL_PASSED" "$1" "$TOTAL_SKIPPED"; }
 fail() {
   say "FAILED in stage '${CURRENT_STAGE}': $*" >&2
-  printf 'check: %d passed, %d failed\n' "$TOTAL_PASSED" "$((TOTAL_FAILED > 0 ? TOTAL_FAILED : 1))"
+  totals "$((TOTAL_FAILED > 0 ? TOTAL_FAILED : 1))"
   exit 1
 }
 
@@ -45,7 +51,10 @@ build() {
   cmake --build "$BUILD_ROOT/$1" -j"$JOBS" || fail "build of $BUILD_ROOT/$1"
 }
 
-# run_ctest DIR: run every test, show ctest's closing lines, add its counts to the totals.
+# run_ctest DIR: run every test, show the failures and skips, add its counts to the totals.
+# Each test is counted by its own result line: Passed, ***Skipped or ***Not Run (Disabled),
+# anything else (***Failed, ***Timeout, ***Exception, ***Not Run) failed; the sum must be
+# the total of ctest's summary line.
 run_ctest() {
   local dir=$1 log
   log="$BUILD_ROOT/$(basename "$dir").ctest.log"
@@ -53,22 +62,38 @@ run_ctest() {
   ctest --test-dir "$dir" -j"$JOBS" --output-on-failure --no-tests=error >"$log" 2>&1 || rc=$?
   # Failures and their output in full; the passing tests only as a count.
   grep -v -E '^ *(Start +[0-9]+: |[0-9]+/[0-9]+ Test +#[0-9]+: .* +Passed +)' "$log" || true
-  local line passed failed total
+  local results='^ *[0-9]+/[0-9]+ Test +#[0-9]+: '
+  local line total passed skipped failed
   line=$(grep -E '[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -n 1 || true)
   if [ -z "$line" ]; then
     fail "ctest in $dir printed no result line (exit $rc)"
   fi
-  failed=$(sed -E 's/.* ([0-9]+) tests? failed out of ([0-9]+).*/\1/' <<<"$line")
   total=$(sed -E 's/.* failed out of ([0-9]+).*/\1/' <<<"$line")
-  passed=$((total - failed))
+  passed=$(grep -c -E "$results.* +Passed +[0-9.]+ sec" "$log" || true)
+  skipped=$(grep -c -E "$results.*\*\*\*(Skipped|Not Run \(Disabled\)) " "$log" || true)
+  failed=$(($(grep -c -E "$results" "$log" || true) - passed - skipped))
   TOTAL_PASSED=$((TOTAL_PASSED + passed))
   TOTAL_FAILED=$((TOTAL_FAILED + failed))
-  say "ctest $dir: $passed passed, $failed failed"
+  TOTAL_SKIPPED=$((TOTAL_SKIPPED + skipped))
+  say "ctest $dir: $passed passed, $failed failed, $skipped skipped"
   if [ "$rc" -ne 0 ] || [ "$failed" -ne 0 ]; then
     fail "$failed of $total tests failed in $dir (ctest exit $rc)"
   fi
+  # ctest's total holds the skipped tests but not the disabled ones.
+  local disabled
+  disabled=$(grep -c -E "$results.*\*\*\*Not Run \(Disabled\) " "$log" || true)
+  if [ $((passed + skipped - disabled)) -ne "$total" ]; then
+    fail "ctest in $dir: $passed passed and $((skipped - disabled)) skipped do not add up to its $total tests"
+  fi
   if [ "$total" -eq 0 ]; then
     fail "no tests ran in $dir"
+  fi
+  if [ "$skipped" -ne 0 ]; then
+    grep -E "$results.*\*\*\*(Skipped|Not Run \(Disabled\)) " "$log" | sed -E 's/^ *[0-9]+\/[0-9]+ Test +#[0-9]+: /check: skipped: /; s/ \.+\*\*\*.*//'
+    if [ -z "$MISSING_PACKAGES" ]; then
+      fail "$skipped tests skipped in $dir although every package of cmake/deps.sh is installed (their output: $log)"
+    fi
+    say "skipped: allowed, packages of cmake/deps.sh are missing: $MISSING_PACKAGES"
   fi
 }
 
@@ -235,6 +260,7 @@ if [ "${AUVLOS_SKIP_DEPS:-0}" != 1 ]; then
   CURRENT_STAGE=deps
   bash cmake/deps.sh all || fail "installing the Debian packages (cmake/deps.sh all)"
 fi
+MISSING_PACKAGES=$(bash cmake/deps.sh --missing all)
 mkdir -p "$BUILD_ROOT"
 
 START=$SECONDS
@@ -246,4 +272,4 @@ for s in "${stages[@]}"; do
   say "=== stage $s done in $((SECONDS - t0)) s ==="
 done
 say "all stages (${stages[*]}) passed in $((SECONDS - START)) s"
-printf 'check: %d passed, %d failed\n' "$TOTAL_PASSED" "$TOTAL_FAILED"
+totals "$TOTAL_FAILED"

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages auvlos needs, only those that are missing (idempotent).
-# Usage: cmake/deps.sh GROUP...   groups: build plots python test firmware slurm all
+# Usage: cmake/deps.sh [--missing] GROUP...   groups: build plots python test firmware slurm all
+#   --missing  install nothing: print the groups' packages that are not installed (one line,
+#              empty when none is missing; cmake/check.sh: which skipped tests are allowed)
 #   build     compiler, CMake, Ninja, Eigen, Boost (odeint), yaml-cpp, CLI11, nlohmann/json, Catch2,
 #             Google Benchmark
 #   plots     Debian's python3 with matplotlib, for the PNG figures
@@ -20,6 +22,11 @@ declare -A GROUP=(
   [slurm]="slurmctld slurmd slurm-client munge"
 )
 
+list_missing=0
+if [ "${1:-}" = --missing ]; then
+  list_missing=1
+  shift
+fi
 wanted=()
 for g in "$@"; do
   if [ "$g" = all ]; then
@@ -38,6 +45,10 @@ for p in "${wanted[@]}"; do
     missing+=("$p")
   fi
 done
+if [ "$list_missing" = 1 ]; then
+  echo "${missing[*]}"
+  exit 0
+fi
 [ ${#missing[@]} -eq 0 ] && exit 0
 
 SUDO=""

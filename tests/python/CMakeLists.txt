@@ -1,7 +1,8 @@
 # The Python module's pytest suites (python/, docs/python.md), one ctest each, run by Debian's
 # interpreter against the module in the build tree. Where the module is not built (no
 # pybind11) or the interpreter lacks NumPy or pytest, each test reports a skip (code 77)
-# naming what is missing.
+# naming what is missing. A suite that skips any of its tests (pytest.skip, importorskip)
+# exits 77 too (conftest.py), so ctest counts it as skipped rather than passed.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   return()  # sanitizer builds leave the module out (python/CMakeLists.txt)
 endif()
@@ -38,6 +39,6 @@ foreach(name IN LISTS AUVLOS_PYTEST_FILES)
                    "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(python_${name} PROPERTIES
-    LABELS python TIMEOUT 300
+    LABELS python TIMEOUT 300 SKIP_RETURN_CODE 77
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=$<TARGET_FILE_DIR:auvlos_python>;MPLBACKEND=Agg;AUVLOS_SOURCE_DIR=${PROJECT_SOURCE_DIR};AUVLOS_BUILD_DIR=${PROJECT_BINARY_DIR};AUVLOS_CMAKE=${CMAKE_COMMAND};AUVLOS_PYTHON_INSTALL_DIR=${AUVLOS_PYTHON_INSTALL_DIR};AUVLOS_AUVSIM=$<$<TARGET_EXISTS:auvsim>:$<TARGET_FILE:auvsim>>;AUVLOS_AUVCAMPAIGN=$<$<TARGET_EXISTS:auvcampaign>:$<TARGET_FILE:auvcampaign>>")
 endforeach()

@@ -37,3 +37,16 @@ def auvsim():
 @pytest.fixture(scope="session")
 def auvcampaign():
     return _app("auvcampaign", "AUVLOS_AUVCAMPAIGN")
+
+
+# A pytest file that skipped a test exits 77 instead of 0 (when nothing failed), which ctest
+# reports as a skip (SKIP_RETURN_CODE, tests/python/CMakeLists.txt): a test skipped inside a
+# suite is counted as skipped, not hidden in a pass (cmake/check.sh counts the skips).
+SKIPPED_EXIT_CODE = 77
+
+
+def pytest_sessionfinish(session, exitstatus):
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    skipped = len(reporter.stats.get("skipped", [])) if reporter is not None else 0
+    if exitstatus == 0 and skipped > 0:
+        session.exitstatus = SKIPPED_EXIT_CODE
