@@ -135,10 +135,11 @@ add_test(NAME "${p}the images' core links no LQR, DARE, depth-hold or field code
 add_test(NAME "${p}the left-out check finds the LQR and DARE code in the full core"
          COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_OBJECTS:fw_core_full_${fw}>
                  "-DABSENT=${fw_left_out}" -DEXPECT=solveDare -P ${fw_dir}/cmake/check_symbols.cmake)
-add_test(NAME "${p}a fault ends the QEMU run with failure"
+# The fault canary must end through the fault handler's own path (its marker and exit status
+# 1): a hang, a main that returned or a run that ended otherwise fails.
+add_test(NAME "${p}a fault ends the QEMU run through the fault handler"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_fault_canary_${fw}>
-                 -P ${fw_dir}/cmake/run_qemu.cmake)
-set_tests_properties("${p}a fault ends the QEMU run with failure" PROPERTIES WILL_FAIL TRUE)
+                 -DEXPECT_FAULT=ON -P ${fw_dir}/cmake/run_qemu.cmake)
 
 add_test(NAME "${p}example image runs its interrupt-driven loop under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_example_${fw}>

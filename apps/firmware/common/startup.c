@@ -2,8 +2,9 @@
  *
  * Reset: enable the FPU before any floating-point instruction, copy .data from FLASH to RAM,
  * zero .bss, run the static constructors (__libc_init_array), call main. Faults and
- * unexpected interrupts end a QEMU run through semihosting SYS_EXIT with a failure code,
- * so a test never hangs; on a board without a debugger, override auvlos_fw_fault(). */
+ * unexpected interrupts print AUVLOS_FW_FAULT_MARKER and end a QEMU run through semihosting
+ * SYS_EXIT with a failure code, so a test never hangs and a fault is told apart from a main
+ * that returned non-zero; on a board without a debugger, override auvlos_fw_fault(). */
 #include <stdint.h>
 
 #include "startup.h"
@@ -68,7 +69,10 @@ void auvlos_fw_semihost_write0(const char* text) {
   __asm__ volatile("bkpt 0xab" : "+r"(op) : "r"(arg) : "memory");
 }
 
-__attribute__((weak)) void auvlos_fw_fault(void) { auvlos_fw_semihost_exit(0); }
+__attribute__((weak)) void auvlos_fw_fault(void) {
+  auvlos_fw_semihost_write0(AUVLOS_FW_FAULT_MARKER "\n");
+  auvlos_fw_semihost_exit(0);
+}
 
 __attribute__((weak)) void auvlos_fw_main_returned(int code) { auvlos_fw_semihost_exit(code == 0); }
 

@@ -12,8 +12,13 @@ void auvlos_fw_semihost_exit(int success);
 /** Write a NUL-terminated string through semihosting SYS_WRITE0 (QEMU: its stdout). */
 void auvlos_fw_semihost_write0(const char* text);
 
-/** Called on any fault or unexpected interrupt. Weak: the default ends a QEMU run with a
- *  failure; a board image overrides it (safe actuator state, then reset). */
+/** The line the default fault handler writes through semihosting before it ends the run
+ *  (cmake/run_qemu.cmake -DEXPECT_FAULT=ON looks for it; no other output contains it). */
+#define AUVLOS_FW_FAULT_MARKER "auvlos_fw: fault (unexpected exception)"
+
+/** Called on any fault or unexpected interrupt. Weak: the default writes
+ *  AUVLOS_FW_FAULT_MARKER and ends a QEMU run with a failure (exit code 1); a board image
+ *  overrides it (safe actuator state, then reset). */
 void auvlos_fw_fault(void);
 
 /** Called with main's return value. Weak: the default ends a QEMU run (0 = success). */
