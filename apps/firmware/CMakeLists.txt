@@ -151,8 +151,16 @@ add_test(NAME "${p}table image runs under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_table_${fw}>
                  -DOUTPUT=${fw_table_out} -P ${fw_dir}/cmake/run_qemu.cmake)
 set_tests_properties("${p}table image runs under QEMU" PROPERTIES FIXTURES_SETUP fw_table_${fw})
+# Each value of the target's table within the ULP the target is allowed (ceilings.cmake,
+# table_max_ulps): the comparison prints the worst distance it saw and the allowance.
+include(${fw_dir}/ceilings.cmake)
+set(fw_table_ulps_var AUVLOS_FW_CEILING_${fw}_table_max_ulps)
+if(NOT DEFINED ${fw_table_ulps_var})
+  message(FATAL_ERROR "apps/firmware/ceilings.cmake sets no ${fw_table_ulps_var}")
+endif()
 add_test(NAME "${p}target table matches the host table"
-         COMMAND ${fw_host_exe} --scalar ${AUVLOS_FW_SCALAR} --compare ${fw_table_out})
+         COMMAND ${fw_host_exe} --scalar ${AUVLOS_FW_SCALAR} --compare ${fw_table_out}
+                 --ulps ${${fw_table_ulps_var}})
 add_test(NAME "${p}figures stay within the committed ceilings"
          COMMAND ${CMAKE_COMMAND} -DTARGET=${fw} -DFIGURES=${fw_table_out}
                  -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_full_${fw}>

@@ -48,6 +48,12 @@
 # 336 / 608 B, frame of Mission::update 16 / 24 B. Every ceiling set about 4 % above (frames:
 # the next multiple of 8); the M4 images' core's is now below its 16 KiB goal.
 
+# table_max_ulps: how far (in units in the last place of the target's scalar) any value of the
+# target's table may lie from the host's ("target table matches the host table", fw_table_host
+# --ulps; no absolute or relative floor). Measured and allowed: M4 float 0 (bit for bit on every
+# column), M7 double 1 (the heading and pitch commands, the two columns that pass through libm's
+# arctangents, whose last bit newlib and glibc need not round alike; every other column 0).
+
 # Cortex-M4F, float core (goals: tick <= 2000 instructions, stack <= 1 KiB, min core .text <= 16 KiB)
 set(AUVLOS_FW_CEILING_m4_min_core_text_bytes 15350)
 set(AUVLOS_FW_CEILING_m4_min_core_data_bytes 0)
@@ -60,6 +66,7 @@ set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 352)
 set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 580)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_max 1895)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1470)
+set(AUVLOS_FW_CEILING_m4_table_max_ulps 0)
 
 # Cortex-M7, double core
 set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17005)
@@ -73,3 +80,4 @@ set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 640)
 set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 985)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_max 2060)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1540)
+set(AUVLOS_FW_CEILING_m7_table_max_ulps 1)

@@ -1,4 +1,4 @@
-// The host-vs-target comparison: parsing the table text and the ULP / relative tolerance.
+// The host-vs-target comparison: parsing the table text and the ULP tolerance.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -75,22 +75,27 @@ TEST_CASE("neighbouring floats are one ulp apart across zero and powers of two",
   CHECK(ulpKey(floatBits(0.0F), true) == ulpKey(floatBits(-0.0F), true));
 }
 
-TEST_CASE("the tolerance accepts a few ulp and rejects larger differences", "[firmware]") {
-  const Tolerance tol{4, 1e-5};
+TEST_CASE("the tolerance accepts its ulp count and nothing more at any magnitude", "[firmware]") {
+  const Tolerance four{4};
   float x = 0.7F;
   for (int i = 0; i < 4; ++i) {
     x = std::nextafter(x, 1.0F);
   }
-  CHECK(floatsAgree(0.7F, x, tol));                      // 4 ulp
-  CHECK(floatsAgree(1300.0F, 1300.01F, tol));            // 7.7e-6 relative
-  CHECK_FALSE(floatsAgree(1300.0F, 1300.02F, tol));      // 1.5e-5 relative
-  CHECK_FALSE(floatsAgree(0.7F, 0.7001F, tol));          // 1.4e-4 relative
-  CHECK(floatsAgree(0.0F, 5e-6F, tol));                  // below the unit floor of 1e-5
-  CHECK_FALSE(floatsAgree(0.0F, 2e-5F, tol));
+  CHECK(floatsAgree(0.7F, x, four));                                    // 4 ulp
+  CHECK_FALSE(floatsAgree(0.7F, std::nextafter(x, 1.0F), four));        // 5 ulp
+  CHECK_FALSE(floatsAgree(1300.0F, 1300.01F, four));                    // 7.7e-6 relative: 80 ulp
+  // Near zero an ulp is tiny: no absolute floor lets 0 and 5e-6 pass as equal.
+  CHECK_FALSE(floatsAgree(0.0F, 5e-6F, four));
+  CHECK(floatsAgree(0.0F, -0.0F, Tolerance{0}));  // the two zeros share a key
+  // Bit for bit (the M4 table's allowance): only the same float.
+  const Tolerance none{0};
+  CHECK(floatsAgree(0.7F, 0.7F, none));
+  CHECK_FALSE(floatsAgree(0.7F, std::nextafter(0.7F, 1.0F), none));
+  CHECK_FALSE(floatsAgree(-1e-30F, 1e-30F, none));
 }
 
 TEST_CASE("nan matches only nan", "[firmware]") {
-  const Tolerance tol{4, 1e-5};
+  const Tolerance tol{4};
   const float nan = std::numeric_limits<float>::quiet_NaN();
   CHECK(floatsAgree(nan, nan, tol));
   CHECK_FALSE(floatsAgree(nan, 0.0F, tol));

@@ -1,6 +1,6 @@
 /// @file
 /// Host side of the host-vs-target comparison: parse table lines (common/table_format.hpp)
-/// and compare them within a tolerance. Host-only code (std::string, std::vector).
+/// and compare them within a tolerance in ULP. Host-only code (std::string, std::vector).
 #pragma once
 
 #include <cmath>
@@ -68,10 +68,11 @@ inline bool parseRow(const std::string& line, bool is_float, ParsedRow& row) {
   return !row.values.empty();
 }
 
-/// Tolerance of the comparison.
+/// Tolerance of the comparison: a distance in units in the last place of the scalar, the same
+/// for every value whatever its magnitude (no absolute or relative floor: near zero a float's
+/// ulp is tiny, and a floor would hide any difference there).
 struct Tolerance {
-  std::int64_t max_ulps{4};  // accepted distance in units in the last place
-  double rel{1e-5};          // or accepted |a - b| / max(|a|, |b|, 1)
+  std::int64_t max_ulps{0};  // accepted distance in units in the last place
 };
 
 /// Distance of two values in ULP (both NaN: 0; one NaN: max).
@@ -82,17 +83,13 @@ inline std::int64_t ulpDistance(std::int64_t key_a, double a, std::int64_t key_b
   return key_a > key_b ? key_a - key_b : key_b - key_a;
 }
 
-/// True when two values agree within the tolerance.
+/// True when two values are at most tol.max_ulps apart.
 inline bool withinTolerance(std::int64_t key_a, double a, std::int64_t key_b, double b,
                             const Tolerance& tol) {
   if (!std::isfinite(a) || !std::isfinite(b)) {
     return (std::isnan(a) && std::isnan(b)) || a == b;  // non-finite: exactly the same only
   }
-  if (ulpDistance(key_a, a, key_b, b) <= tol.max_ulps) {
-    return true;
-  }
-  const double scale = std::fmax(1.0, std::fmax(std::fabs(a), std::fabs(b)));
-  return std::fabs(a - b) <= tol.rel * scale;
+  return ulpDistance(key_a, a, key_b, b) <= tol.max_ulps;
 }
 
 }  // namespace auvlos::firmware

@@ -4,7 +4,9 @@
 //   fw_table_host --scalar float|double --compare FILE  compare FILE (the target's output
 //       under QEMU) with the host table; exit 1 naming every value beyond the tolerance,
 //       a missing or extra row, a different segment or status, or a missing header.
-//   options: --ulps N (default 4), --rel X (default 1e-5 for float, 1e-12 for double)
+//   options: --ulps N  the distance in units in the last place each value may differ by
+//                      (default 0: bit for bit); the target's committed allowance is in
+//                      ../ceilings.cmake (table_max_ulps)
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -105,9 +107,13 @@ int compare(const std::vector<std::string>& host, const std::string& path, bool 
       }
     }
   }
-  std::printf("compared %zu rows x %zu columns (%s, tolerance %lld ulp or %g relative)\n",
-              target.size(), kTableColumnCount, is_float ? "float" : "double",
-              static_cast<long long>(tol.max_ulps), tol.rel);
+  std::int64_t worst_all = 0;
+  for (std::size_t c = 0; c < kTableColumnCount; ++c) {
+    worst_all = worst[c] > worst_all ? worst[c] : worst_all;
+  }
+  std::printf("compared %zu rows x %zu columns (%s): worst %lld ulp, %lld allowed\n", target.size(),
+              kTableColumnCount, is_float ? "float" : "double", static_cast<long long>(worst_all),
+              static_cast<long long>(tol.max_ulps));
   for (std::size_t c = 0; c < kTableColumnCount; ++c) {
     std::printf("  %-18s max %lld ulp\n", kTableColumns[c], static_cast<long long>(worst[c]));
   }
@@ -124,7 +130,6 @@ int main(int argc, char** argv) {
   std::string scalar;
   std::string compare_path;
   Tolerance tol;
-  bool rel_given = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
@@ -135,9 +140,9 @@ int main(int argc, char** argv) {
         compare_path = argv[++i];
       } else if (arg == "--ulps" && has_value) {
         tol.max_ulps = std::stoll(argv[++i]);
-      } else if (arg == "--rel" && has_value) {
-        tol.rel = std::stod(argv[++i]);
-        rel_given = true;
+        if (tol.max_ulps < 0) {
+          throw std::invalid_argument("--ulps must be >= 0");
+        }
       } else {
         throw std::invalid_argument("unknown argument '" + arg + "'");
       }
@@ -146,9 +151,6 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--scalar float|double is required");
     }
     const bool is_float = scalar == "float";
-    if (!is_float && !rel_given) {
-      tol.rel = 1e-12;
-    }
     const std::vector<std::string> host = is_float ? hostTable<float>() : hostTable<double>();
     if (compare_path.empty()) {
       for (const std::string& line : host) {
@@ -159,7 +161,7 @@ int main(int argc, char** argv) {
     return compare(host, compare_path, is_float, tol);
   } catch (const std::exception& e) {
     std::cerr << "fw_table_host: " << e.what() << "\n"
-              << "usage: fw_table_host --scalar float|double [--compare FILE] [--ulps N] [--rel X]\n";
+              << "usage: fw_table_host --scalar float|double [--compare FILE] [--ulps N]\n";
     return 2;
   }
 }
