@@ -30,6 +30,10 @@ auvcampaign_bad_input(current_speed_out_of_scenario_range "key 'current.speed_mp
                       --runs 2 --current-speed-mps 0:5)
 auvcampaign_bad_input(heading_out_of_range "--heading-deg: must be >= 0 and <= 360" ${scenario} --runs 2
                       --heading-deg 1e300)
+auvcampaign_bad_input(depth_negative "--depth-m: must be >= 0 and <= 1e+06 (got -1)" ${scenario} --runs 2
+                      --depth-m -1)
+auvcampaign_bad_input(current_direction_out_of_range "--current-direction-deg: must be >= 0 and <= 360 (got 400)"
+                      ${scenario} --runs 2 --current-direction-deg 400)
 auvcampaign_bad_input(position_out_of_range "key 'initial.position_ned_m[0]': must be [-1e+06, 1e+06]" ${scenario}
                       --runs 2 --set "initial.position_ned_m=[10, 0, 5]" --position-m 999999.5)
 auvcampaign_bad_input(shard_huge "--shard '0/999999999': at most 1000000 shards" ${scenario} --runs 2

@@ -1,11 +1,16 @@
 # Each scenario in scenarios/ flown by the built auvsim, its summary checked against what the
-# scenario is meant to show. Also hands the auvsim path to the command-line tests of test_sim.
+# scenario is meant to show. Also hands the auvsim and auvcampaign paths to the command-line
+# tests of test_sim.
 if(NOT TARGET auvsim)
   return()
 endif()
 if(TARGET test_sim)
   target_compile_definitions(test_sim PRIVATE AUVSIM_EXE="$<TARGET_FILE:auvsim>")
   add_dependencies(test_sim auvsim)
+  if(TARGET auvcampaign)
+    target_compile_definitions(test_sim PRIVATE AUVCAMPAIGN_EXE="$<TARGET_FILE:auvcampaign>")
+    add_dependencies(test_sim auvcampaign)
+  endif()
 endif()
 
 function(auvlos_scenario_test name expect_exit)
