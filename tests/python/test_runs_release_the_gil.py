@@ -1,38 +1,61 @@
 """run() releases the GIL while it flies, and fills its log without a Python object per row."""
+import os
+import signal
 import sys
 import threading
-import time
+
+import pytest
 
 import auvlos
 
 
-def test_another_thread_runs_python_while_run_flies(three_wp_path):
-    """With a switch interval far longer than the test, the thread calling run() gives the GIL
-    up only by releasing it. The main thread, waiting to run from the moment run() is called,
-    must then run while the simulation loop flies (within the first half of the loop's
-    duration, summary wall_time_s; it runs within microseconds), not once the loop is over,
-    which is when it would run if run() held the GIL."""
-    scenario = auvlos.load_scenario(three_wp_path, overrides=["sim.dt_s=0.005", "sim.log_rate_hz=1"])
-    entered, result, t_called = threading.Event(), [], []
+# One 1000 km leg at 1.3 m/s: 770,000 s to fly, 3.9e7 ticks of 0.02 s (tens of seconds of CPU at
+# about 1 us a tick): far longer than the test takes when run() releases the GIL.
+LONG_LEG = """
+name: long_leg
+waypoints: [[0, 0, 5], [1000000, 0, 5]]
+sim: {t_max_s: 800000, log_rate_hz: 1}
+"""
 
-    def fly():
-        entered.set()
-        t_called.append(time.perf_counter())
-        result.append(auvlos.run(scenario))
+
+def test_another_thread_runs_python_while_run_flies():
+    """With a switch interval far longer than the test, the interpreter hands the GIL from the
+    thread that calls run() to another only if run() releases it. The other thread, waiting
+    for run() to be entered, needs the GIL to note whether run() is still flying and then to
+    send the SIGINT that stops it (run() sees the signal within about 50 ms and raises
+    KeyboardInterrupt). Released: it runs during the flight, sees it flying and stops it. Held:
+    it could run only once run() had flown its whole leg, and would see it over. No wall-clock
+    time is compared: the flight only has to outlast the other thread's wait to be scheduled,
+    by tens of seconds."""
+    scenario = auvlos.scenario_from_yaml(LONG_LEG, "long_leg.yaml")
+    entered = threading.Event()
+    state = {"returned": False}
+    seen_flying = []
+
+    def watch():
+        entered.wait()
+        flying = not state["returned"]
+        seen_flying.append(flying)
+        if flying:
+            os.kill(os.getpid(), signal.SIGINT)
 
     old = sys.getswitchinterval()
     sys.setswitchinterval(1000.0)
+    watcher = threading.Thread(target=watch)
+    interrupted = False
     try:
-        t = threading.Thread(target=fly)
-        t.start()
-        entered.wait()
-        t_main = time.perf_counter()
-        t.join()
+        watcher.start()
+        entered.set()
+        try:
+            auvlos.run(scenario, log=False)
+        except KeyboardInterrupt:
+            interrupted = True
+        state["returned"] = True
     finally:
         sys.setswitchinterval(old)
-    loop_s = result[0].summary["wall_time_s"]
-    assert result[0].status == "completed" and loop_s > 0.02
-    assert t_main - t_called[0] < 0.5 * loop_s, (t_main - t_called[0], loop_s)
+        watcher.join()
+    assert seen_flying == [True], "the other thread ran only after run() had returned: run() held the GIL"
+    assert interrupted
 
 
 def test_log_rows_are_not_python_objects(source_dir):
