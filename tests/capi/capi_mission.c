@@ -63,11 +63,11 @@ static void flyMission(void) {
 
   for (k = 0; k < 4000 && finished_at < 0; ++k) {
     double u;
+    auvlos_status_t st;
     nav = navAt(x, y, z, psi);
     nav.pitch_rad = (auvlos_real_t)theta;
-    if (auvlos_step(&s, &nav, kDt, &out) != out.status) {
-      CHECK(0);
-    }
+    st = auvlos_step(&s, &nav, kDt, &out); /* before reading out: operand order is unspecified */
+    CHECK(st == out.status);
     CHECK(out.status == AUVLOS_OK || out.status == AUVLOS_FINISHED);
     if (out.segment != last_segment) {
       skipped |= out.segment != last_segment + 1;
