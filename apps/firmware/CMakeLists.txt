@@ -135,10 +135,11 @@ add_test(NAME "${p}the images' core links no LQR, DARE, depth-hold or field code
 add_test(NAME "${p}the left-out check finds the LQR and DARE code in the full core"
          COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_OBJECTS:fw_core_full_${fw}>
                  "-DABSENT=${fw_left_out}" -DEXPECT=solveDare -P ${fw_dir}/cmake/check_symbols.cmake)
-add_test(NAME "${p}a fault ends the QEMU run with failure"
+# The fault canary must end through the fault handler's own path (its marker and exit status
+# 1): a hang, a main that returned or a run that ended otherwise fails.
+add_test(NAME "${p}a fault ends the QEMU run through the fault handler"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_fault_canary_${fw}>
-                 -P ${fw_dir}/cmake/run_qemu.cmake)
-set_tests_properties("${p}a fault ends the QEMU run with failure" PROPERTIES WILL_FAIL TRUE)
+                 -DEXPECT_FAULT=ON -P ${fw_dir}/cmake/run_qemu.cmake)
 
 add_test(NAME "${p}example image runs its interrupt-driven loop under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_example_${fw}>
@@ -150,8 +151,16 @@ add_test(NAME "${p}table image runs under QEMU"
          COMMAND ${CMAKE_COMMAND} ${fw_qemu_args} -DIMAGE=$<TARGET_FILE:fw_table_${fw}>
                  -DOUTPUT=${fw_table_out} -P ${fw_dir}/cmake/run_qemu.cmake)
 set_tests_properties("${p}table image runs under QEMU" PROPERTIES FIXTURES_SETUP fw_table_${fw})
+# Each value of the target's table within the ULP the target is allowed (ceilings.cmake,
+# table_max_ulps): the comparison prints the worst distance it saw and the allowance.
+include(${fw_dir}/ceilings.cmake)
+set(fw_table_ulps_var AUVLOS_FW_CEILING_${fw}_table_max_ulps)
+if(NOT DEFINED ${fw_table_ulps_var})
+  message(FATAL_ERROR "apps/firmware/ceilings.cmake sets no ${fw_table_ulps_var}")
+endif()
 add_test(NAME "${p}target table matches the host table"
-         COMMAND ${fw_host_exe} --scalar ${AUVLOS_FW_SCALAR} --compare ${fw_table_out})
+         COMMAND ${fw_host_exe} --scalar ${AUVLOS_FW_SCALAR} --compare ${fw_table_out}
+                 --ulps ${${fw_table_ulps_var}})
 add_test(NAME "${p}figures stay within the committed ceilings"
          COMMAND ${CMAKE_COMMAND} -DTARGET=${fw} -DFIGURES=${fw_table_out}
                  -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_full_${fw}>
