@@ -3,21 +3,44 @@
 if(TARGET auvlos::sim AND AUVLOS_BUILD_APPS)
   find_package(CLI11 2.1 REQUIRED)
 endif()
-# auvlos_tool(TARGET [SCRIPTS script.py...]): a user-facing tool, installed into bin/ (see
-# cmake/AuvlosInstall.cmake) with its plot scripts in share/auvlos/. The build copies the
-# scripts beside the tool, so the tool finds them relative to itself in both trees
-# (apps/common/plot_script.hpp).
+# auvlos_tool(TARGET [SCRIPTS file...]): a user-facing tool, installed into bin/ (see
+# cmake/AuvlosInstall.cmake) with its scripts and their companion files in share/auvlos/. The
+# build copies them beside the tool, so the tool finds them relative to itself in both trees
+# (apps/common/plot_script.hpp). A file is relative to the tool's folder, or absolute.
+# The copies are brought up to date whenever the tool is built, also when only a script changed.
 function(auvlos_tool target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SCRIPTS")
   set_property(GLOBAL APPEND PROPERTY AUVLOS_TOOLS ${target})
+  set(copies "")
   foreach(script IN LISTS arg_SCRIPTS)
-    set(src ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-    add_custom_command(TARGET ${target} POST_BUILD
-                       COMMAND ${CMAKE_COMMAND} -E copy_if_different ${src} $<TARGET_FILE_DIR:${target}>/${script}
-                       VERBATIM)
+    if(IS_ABSOLUTE ${script})
+      set(src ${script})
+    else()
+      set(src ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+    endif()
+    get_filename_component(name ${src} NAME)
+    set(copy ${CMAKE_CURRENT_BINARY_DIR}/${name})  # the tool's own folder (no RUNTIME_OUTPUT_DIRECTORY)
+    add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy ${src} ${copy} DEPENDS ${src} VERBATIM)
+    list(APPEND copies ${copy})
     set_property(GLOBAL APPEND PROPERTY AUVLOS_TOOL_SCRIPTS ${src})
   endforeach()
+  if(copies)
+    add_custom_target(${target}_scripts DEPENDS ${copies})
+    add_dependencies(${target} ${target}_scripts)
+  endif()
 endfunction()
+
+# What reads a run folder (plot_run.py and the page both do), and the page generator with the
+# style and scripts it inlines (apps/view/, docs/figures.md): beside every tool that runs them.
+set(AUVLOS_RUN_FILES ${CMAKE_CURRENT_SOURCE_DIR}/common/run_files.py)
+set(AUVLOS_VIEW_FILES
+    ${CMAKE_CURRENT_SOURCE_DIR}/view/auvview.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/view/auvview.css
+    ${CMAKE_CURRENT_SOURCE_DIR}/view/auvview_common.js
+    ${CMAKE_CURRENT_SOURCE_DIR}/view/auvview_run.js
+    ${CMAKE_CURRENT_SOURCE_DIR}/view/auvview_campaign.js
+    ${AUVLOS_RUN_FILES})
+set_property(GLOBAL PROPERTY AUVLOS_VIEW_FILES ${AUVLOS_VIEW_FILES})  # also the Python module's (python/)
 
 file(GLOB AUVLOS_APP_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS AUVLOS_APP_DIRS)

@@ -44,13 +44,19 @@ if(TARGET auvlos_sim)
           COMPONENT auvlos_sim)
 endif()
 
-# --- tools: auvsim, auvcampaign, auvreplay, auvfields in bin/, their plot scripts in ---------
-# share/auvlos/, where an installed tool looks for them (apps/common/plot_script.hpp).
+# --- tools: auvsim, auvcampaign, auvreplay, auvfields (and auvview, apps/view) in bin/, their --
+# plot scripts and the page's files in share/auvlos/, where an installed tool looks for them
+# (apps/common/plot_script.hpp).
 get_property(auvlos_tools GLOBAL PROPERTY AUVLOS_TOOLS)
 get_property(auvlos_tool_scripts GLOBAL PROPERTY AUVLOS_TOOL_SCRIPTS)
 if(auvlos_tools)
   install(TARGETS ${auvlos_tools} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT auvlos_tools)
+  list(REMOVE_DUPLICATES auvlos_tool_scripts)  # the page's files are beside more than one tool
+  set(auvlos_tool_data ${auvlos_tool_scripts})
+  list(FILTER auvlos_tool_scripts INCLUDE REGEX "[.]py$")
+  list(FILTER auvlos_tool_data EXCLUDE REGEX "[.]py$")
   install(PROGRAMS ${auvlos_tool_scripts} DESTINATION "${CMAKE_INSTALL_DATADIR}/auvlos" COMPONENT auvlos_tools)
+  install(FILES ${auvlos_tool_data} DESTINATION "${CMAKE_INSTALL_DATADIR}/auvlos" COMPONENT auvlos_tools)
 endif()
 
 # --- package files ---------------------------------------------------------------------------

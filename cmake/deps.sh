@@ -3,9 +3,11 @@
 # Usage: cmake/deps.sh GROUP...   groups: build plots python test firmware slurm all
 #   build     compiler, CMake, Ninja, Eigen, Boost (odeint), yaml-cpp, CLI11, nlohmann/json, Catch2,
 #             Google Benchmark
-#   plots     Debian's python3 with matplotlib, for the PNG figures
+#   plots     Debian's python3 with matplotlib, for the PNG figures; three.js and dygraphs, which
+#             the interactive page view.html inlines (apps/view/auvview.py)
 #   python    pybind11, Python headers, NumPy, pytest, matplotlib: the module `auvlos` (python/)
-#   test      clang (fuzzers, clang-tidy), cppcheck, sanitizer runtimes
+#   test      clang (fuzzers, clang-tidy), cppcheck, sanitizer runtimes; chromium, in which the
+#             page tests open view.html headless (tests/view/)
 #   firmware  arm-none-eabi cross toolchain, newlib, qemu-system-arm
 #   slurm     Slurm (slurmctld, slurmd, client commands) and MUNGE: the single-node cluster
 #             the campaign test starts (tests/campaign/check_slurm.py, docs/slurm.md)
@@ -13,9 +15,9 @@ set -euo pipefail
 
 declare -A GROUP=(
   [build]="cmake ninja-build make g++ libeigen3-dev libboost-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev catch2 libbenchmark-dev"
-  [plots]="python3 python3-matplotlib python3-numpy python3-yaml"
+  [plots]="python3 python3-matplotlib python3-numpy python3-yaml libjs-three libjs-dygraphs"
   [python]="pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib"
-  [test]="clang clang-tidy cppcheck libclang-rt-14-dev"
+  [test]="clang clang-tidy cppcheck libclang-rt-14-dev chromium"
   [firmware]="gcc-arm-none-eabi binutils-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm"
   [slurm]="slurmctld slurmd slurm-client munge"
 )

@@ -48,7 +48,9 @@ files: <out>/scenario.json (the resolved scenario, written when the run starts),
 plots: after a run with outputs.plots true, auvsim starts
   /usr/bin/python3 plot_run.py <out>
 (no shell), the script beside auvsim in a build tree or in <prefix>/share/auvlos/
-of an installed auvsim; without one it skips with a note.
+of an installed auvsim; without one it skips with a note. Then (unless --no-view)
+  /usr/bin/python3 auvview.py --skip-missing-libraries <out>
+writes <out>/view.html, the run's interactive page (docs/figures.md).
 )";
 
 struct Options {
@@ -58,6 +60,7 @@ struct Options {
   bool no_csv{false};
   bool no_summary{false};
   bool no_plots{false};
+  bool no_view{false};
   bool quiet{false};
   bool performance{false};
 };
@@ -79,6 +82,7 @@ Options parseArgs(int argc, char** argv) {
   app.add_flag("--no-csv", o.no_csv, "do not write log.csv");
   app.add_flag("--no-summary", o.no_summary, "do not write summary.json");
   app.add_flag("--no-plots", o.no_plots, "do not run the plot hook");
+  app.add_flag("--no-view", o.no_view, "do not write the interactive page view.html");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors");
   app.add_flag("--performance", o.performance,
                "measure the scenario's vehicle open loop (steady speed at the rpm limit, full-rudder "
@@ -235,6 +239,9 @@ int run(int argc, char** argv) {
   }
   if (!opt.no_plots && scenario.outputs.plots && csv) {
     auvlos::apps::runPlotScript(kTool, "plot_run.py", out_dir, opt.quiet, "the log and summary are");
+  }
+  if (!opt.no_view && scenario.outputs.plots && csv) {
+    auvlos::apps::runViewScript(kTool, out_dir, opt.quiet, "the log, summary and figures are");
   }
   return result.summary.exit_code;
 }

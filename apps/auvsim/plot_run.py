@@ -12,11 +12,17 @@ input (one message naming the file, no traceback); 3 matplotlib or numpy missing
 """
 
 import argparse
-import csv
-import json
 import math
 import os
 import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+_HERE = os.path.dirname(os.path.abspath(__file__))
+# run_files.py lies beside this script where it is built or installed, in apps/common in the source tree.
+sys.path[:0] = [_HERE, os.path.join(_HERE, "..", "common")]
+import run_files  # noqa: E402
+from run_files import (DEFAULT_RPM_LIMIT, DEFAULT_RUDDER_LIMIT_DEG, DEFAULT_STERN_LIMIT_DEG,  # noqa: E402
+                       InputError, read_scenario, read_summary)
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_MATPLOTLIB = 3
@@ -46,14 +52,7 @@ REQUIRED_COLUMNS = (
     "y_e_m", "z_e_m", "V_e_m2")
 # Each tail fin's state and command (logs before the per-fin columns lack them).
 FIN_COLUMNS = tuple(f"delta_{k}_rad" for k in range(1, 5)) + tuple(f"delta_{k}_cmd_rad" for k in range(1, 5))
-DEFAULT_RUDDER_LIMIT_DEG = 15.0  # REMUS 100 model default (vehicle.rudder_limit_deg)
-DEFAULT_STERN_LIMIT_DEG = 15.0   # REMUS 100 model default (vehicle.stern_plane_limit_deg)
-DEFAULT_RPM_LIMIT = 1525.0       # REMUS 100 model default (vehicle.rpm_limit)
 V_E_FLOOR_M2 = 1e-6              # V_e below this is drawn at this value on the log axis [m^2]
-
-
-class InputError(Exception):
-    """A missing or garbled input; the message names the file (and line)."""
 
 
 NO_MATPLOTLIB_HINT = ("run it with Debian's /usr/bin/python3 "
@@ -90,137 +89,12 @@ def load_matplotlib():
 
 def read_log(path):
     """The numeric columns of the CSV log as arrays (the text column `status` is skipped)."""
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            reader = csv.reader(f)
-            header = next(reader, None)
-            if not header:
-                raise InputError(f"{path}: empty file (no header)")
-            missing = [c for c in REQUIRED_COLUMNS if c not in header]
-            if missing:
-                raise InputError(f"{path}: not an auvsim log, missing column(s) {', '.join(missing)}")
-            columns = REQUIRED_COLUMNS + tuple(c for c in FIN_COLUMNS if all(f in header for f in FIN_COLUMNS))
-            idx = [header.index(c) for c in columns]
-            rows = []
-            for row in reader:
-                if not row:
-                    continue
-                if len(row) != len(header):
-                    raise InputError(f"{path}:{reader.line_num}: {len(row)} fields, the header has {len(header)}")
-                try:
-                    rows.append([float(row[i]) for i in idx])
-                except ValueError:
-                    raise InputError(f"{path}:{reader.line_num}: not a number in a numeric column") from None
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {exc.strerror}") from None
-    except (UnicodeDecodeError, csv.Error) as exc:
-        raise InputError(f"{path}: not a CSV text file ({exc})") from None
-    if len(rows) < 2:
-        raise InputError(f"{path}: needs at least two data rows, has {len(rows)}")
-    data = np.array(rows)
-    log = {c: data[:, k] for k, c in enumerate(columns)}
-    if not np.all(np.diff(log["t_s"]) > 0):
-        raise InputError(f"{path}: t_s is not increasing")
+    log = {c: np.array(v) for c, v in run_files.read_columns(path, REQUIRED_COLUMNS, FIN_COLUMNS).items()}
+    if not all(c in log for c in FIN_COLUMNS):  # all four fins or none
+        for c in FIN_COLUMNS:
+            log.pop(c, None)
     log["segment"] = log["segment"].astype(int)
     return log
-
-
-def read_summary(path, required):
-    if path is None or (not required and not os.path.exists(path)):
-        return {}
-    try:
-        with open(path, encoding="utf-8") as f:
-            summary = json.load(f)
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {exc.strerror}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: not JSON ({exc})") from None
-    if not isinstance(summary, dict):
-        raise InputError(f"{path}: not a JSON object")
-    return summary
-
-
-def load_resolved(path):
-    """scenario.json of a run (auvsim writes it): {"auvlos_version", "scenario": {...}, "path_ned_m"}."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            doc = json.load(f)
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a text file") from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}:{exc.lineno}: not JSON ({exc.msg})") from None
-    if not isinstance(doc, dict) or not isinstance(doc.get("scenario"), dict):
-        raise InputError(f"{path}: not a resolved scenario of auvsim (no 'scenario' map)")
-    if not isinstance(doc.get("path_ned_m", []), list):
-        raise InputError(f"{path}: 'path_ned_m' must be a list")
-    return doc
-
-
-def xyz(value, path, key):
-    """A [x, y, z] (or [x, y]) list of numbers."""
-    if not isinstance(value, (list, tuple)) or len(value) not in (2, 3):
-        raise InputError(f"{path}: '{key}' must be [x, y, z] (got {value!r})")
-    try:
-        out = [float(v) for v in value]
-    except (TypeError, ValueError):
-        raise InputError(f"{path}: '{key}' must hold numbers (got {value!r})") from None
-    return out + [0.0] * (3 - len(out))
-
-
-def section(tree, name, path):
-    value = tree.get(name) or {}
-    if not isinstance(value, dict):
-        raise InputError(f"{path}: '{name}' must be a map")
-    return value
-
-
-def number(sec, key, default, path, prefix):
-    value = sec.get(key, default)
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"{path}: '{prefix}.{key}' must be a number (got {value!r})")
-    return float(value)
-
-
-def read_scenario(path):
-    """What the figures need from a scenario: waypoints, switching, obstacles, limits."""
-    sc = {"waypoints": [], "switching": "along_track", "radius_m": None, "obstacles": [], "goal": None,
-          "path_field": None, "source": path}
-    if path is None:
-        return sc
-    doc = load_resolved(path)
-    tree = doc["scenario"]
-    for k, p in enumerate(doc.get("path_ned_m", [])):
-        sc["waypoints"].append(xyz(p, path, f"path_ned_m[{k}]"))
-    guidance = section(tree, "guidance", path)
-    sc["switching"] = str(guidance.get("switching", "along_track"))
-    if sc["switching"] in ("radius", "sphere"):
-        sc["radius_m"] = number(guidance, "acceptance_radius_m", 5.0, path, "guidance")
-    planner = section(tree, "planner", path)
-    if "goal_ned_m" in planner:
-        sc["goal"] = xyz(planner["goal_ned_m"], path, "planner.goal_ned_m")
-    for k, o in enumerate(planner.get("obstacles") or []):
-        if not isinstance(o, dict) or "center" not in o:
-            raise InputError(f"{path}: 'planner.obstacles[{k}]' must be {{center: [x, y, z], radius_m: r}}")
-        sc["obstacles"].append((xyz(o["center"], path, f"planner.obstacles[{k}].center"),
-                                number(o, "radius_m", 1.0, path, f"planner.obstacles[{k}]")))
-    field = section(tree, "path_field", path)
-    if field:
-        sc["path_field"] = {
-            "shape": str(field.get("shape", "line")),
-            "origin": xyz(field.get("origin_ned_m", [0, 0, 0]), path, "path_field.origin_ned_m"),
-            "course_rad": math.radians(number(field, "course_deg", 0.0, path, "path_field")),
-            "radius_m": number(field, "radius_m", 50.0, path, "path_field"),
-            "length_m": number(field, "length_m", 400.0, path, "path_field"),
-            "depth_m": number(field, "depth_m", 0.0, path, "path_field")}
-    vehicle = section(tree, "vehicle", path)
-    sc["model"] = str(vehicle.get("model", "remus100"))
-    sc["tail_roll_deg"] = number(section(vehicle, "torpedo", path), "tail_roll_deg", 0.0, path, "vehicle.torpedo")
-    sc["rudder_limit_deg"] = number(vehicle, "rudder_limit_deg", DEFAULT_RUDDER_LIMIT_DEG, path, "vehicle")
-    sc["stern_limit_deg"] = number(vehicle, "stern_plane_limit_deg", DEFAULT_STERN_LIMIT_DEG, path, "vehicle")
-    sc["rpm_limit"] = number(vehicle, "rpm_limit", DEFAULT_RPM_LIMIT, path, "vehicle")
-    return sc
 
 
 def find_scenario(args, run_dir):
@@ -468,9 +342,7 @@ def actuator_rows(log, sc):
     rudder = sc.get("rudder_limit_deg", DEFAULT_RUDDER_LIMIT_DEG)
     stern = sc.get("stern_limit_deg", DEFAULT_STERN_LIMIT_DEG)
     if sc.get("model") == "torpedo" and "delta_1_rad" in log:
-        roll = sc.get("tail_roll_deg", 0.0)
-        names = (" top rudder", " bottom rudder", " port stern plane", " starboard stern plane") if roll == 0 else ("",) * 4
-        mounts = [f"mount {(base + roll) % 360:g}°{name}" for base, name in zip((270, 90, 180, 0), names)]
+        mounts = run_files.fin_mounts(sc.get("tail_roll_deg", 0.0))
         rows = [(np.degrees(log[f"delta_{k}_rad"]), np.degrees(log[f"delta_{k}_cmd_rad"]),
                  f"fin {k} delta_{k} [deg]\n({mounts[k - 1]})", rudder if k <= 2 else stern, "°", True)
                 for k in range(1, 5)]

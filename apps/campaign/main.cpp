@@ -8,12 +8,14 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <exception>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +25,7 @@
 #include "../common/cli_parse.hpp"
 #include "../common/plot_script.hpp"
 #include "auvlos/sim/campaign/campaign.hpp"
+#include "auvlos/sim/campaign/tracks.hpp"
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/exit_codes.hpp"
 #include "auvlos/sim/log/input_file.hpp"
@@ -48,9 +51,10 @@ const char* const kDescription = R"(Fly SCENARIO N times; run i draws its start 
 a generator seeded with SplitMix64(seed xor i * 0x9E3779B97F4A7C15), so the results
 do not depend on the thread count, the order of runs, or sharding.
 Writes <out>/kpi.csv (one row per run), <out>/summary.json (success rate, percentiles),
-<out>/campaign.json (what was run: scenario hash, tool version) and <out>/histograms.png.
-Each run is kept in <out>/kpi.partial.csv as it finishes; a stopped shard continues
-with the same command and --resume (docs/slurm.md).
+<out>/campaign.json (what was run: scenario hash, tool version), <out>/scenario.json (the
+resolved scenario), <out>/tracks.csv (runs 0..1999, a sample every 5 s), <out>/histograms.png
+and the interactive page <out>/view.html. Each run is kept in <out>/kpi.partial.csv as it
+finishes; a stopped shard continues with the same command and --resume (docs/slurm.md).
   auvcampaign SCENARIO.yaml --runs N [options]
   auvcampaign merge DIR... --out DIR [--no-plots])";
 
@@ -80,6 +84,7 @@ struct Options {
   sim::Shard shard{};
   std::string out_dir;
   bool plots{true};
+  bool view{true};
   bool quiet{false};
   bool resume{false};
   bool fail_on_failed_runs{false};
@@ -160,7 +165,9 @@ Options parseArgs(int argc, char** argv) {
                  "current direction offset uniform in [-D, D] around the scenario's, D <= 360 (default 180)")
       ->type_name("D");
   bool no_plots = false;
+  bool no_view = false;
   app.add_flag("--no-plots", no_plots, "do not draw the histograms");
+  app.add_flag("--no-view", no_view, "do not write the interactive page view.html");
   app.add_flag("--quiet", o.quiet, "no progress and no summary lines");
   app.add_flag("--resume", o.resume,
                "continue the campaign (or shard) in --out: keep its finished runs, fly the others");
@@ -170,6 +177,7 @@ Options parseArgs(int argc, char** argv) {
   std::vector<std::string> args = auvlos::apps::argsOf(argc, argv, first);
   auvlos::apps::parseOrExit(app, args, kTool);
   o.plots = !no_plots;
+  o.view = !no_view;
   auto& v = o.config.variation;
   if (!runs.empty()) {
     o.config.runs = static_cast<std::size_t>(whole("--runs", runs, 1, sim::kMaxCampaignRuns));
@@ -301,6 +309,94 @@ int report(const std::vector<sim::KpiRow>& rows, const sim::CampaignManifest& m,
   return fail_on_failed_runs && s.reached != rows.size() ? sim::kExitMissionFailed : sim::kExitCompleted;
 }
 
+void writeText(const std::string& path, const std::string& text) {
+  sim::AtomicFile f(path);
+  f.stream() << text;
+  f.commit();
+}
+
+/// The exit code of a failure while a campaign's files are read or written, with its one line:
+/// bad input (2) for a campaign or input file that does not fit, 3 for output that cannot be
+/// written. Anything else goes on to guardedMain.
+int fileFailure(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const sim::CampaignError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
+  } catch (const sim::InputFileError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitBadInput;
+  } catch (const sim::OutputError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
+  }
+}
+
+// --- tracks (tracks.hpp): tracks.partial.csv as runs finish, tracks.csv in run order ----------
+
+constexpr const char* kTracksFile = "tracks.csv";
+constexpr const char* kKeptTracksFile = "tracks.partial.csv";
+constexpr std::size_t kMaxTracksBytes = std::size_t{64} * 1024 * 1024;  // 2,000 runs of 201 samples fit
+
+std::vector<std::size_t> runsOf(const std::vector<sim::KpiRow>& rows) {
+  std::vector<std::size_t> runs;
+  runs.reserve(rows.size());
+  for (const sim::KpiRow& r : rows) {
+    runs.push_back(r.draw.run);
+  }
+  return runs;
+}
+
+/// The tracks file `path` grouped by run, the runs of `rows` only; none when there is no file.
+std::map<std::size_t, std::string> tracksOf(const std::string& path, const std::vector<sim::KpiRow>& rows) {
+  if (!std::filesystem::exists(path)) {
+    return {};
+  }
+  return sim::groupTrackLines(sim::readInputFile(path, kMaxTracksBytes, "tracks"), path, runsOf(rows));
+}
+
+/// Write the tracks of the runs in `rows`, in run order, as DIR/tracks.csv.
+void writeTracks(const std::string& dir, const std::map<std::size_t, std::string>& tracks) {
+  sim::AtomicFile f(dir + "/" + kTracksFile);
+  f.stream() << sim::trackCsvHeader() << "\n";
+  for (const auto& run : tracks) {
+    f.stream() << run.second;
+  }
+  f.commit();
+}
+
+/// The merged campaign's tracks: every shard's tracks.csv, each run's once. False (and no
+/// file) when a shard has none.
+bool mergeTracks(const std::vector<std::string>& dirs, const std::vector<sim::KpiRow>& rows, const std::string& out) {
+  std::map<std::size_t, std::string> all;
+  for (const std::string& d : dirs) {
+    const std::string path = d + "/" + kTracksFile;
+    if (!std::filesystem::exists(path)) {
+      return false;
+    }
+    for (auto& run : tracksOf(path, rows)) {
+      if (!all.emplace(run.first, std::move(run.second)).second) {
+        throw sim::CampaignError(path + ": the track of run " + std::to_string(run.first) + " is in two shards");
+      }
+    }
+  }
+  writeTracks(out, all);
+  return true;
+}
+
+/// DIR/scenario.json: the resolved scenario (its path the waypoints; a planner's runs plan
+/// their own), for the campaign's page.
+void writeResolved(const std::string& dir, const sim::Scenario& scenario) {
+  std::vector<Vec3> path;
+  for (const auto& w : scenario.waypoints) {
+    path.push_back(w.pos_ned_m);
+  }
+  sim::AtomicFile f(dir + "/scenario.json");
+  f.stream() << sim::resolvedScenarioJson(scenario, path);
+  f.commit();
+}
+
 int runMerge(const Options& o) {
   std::pair<sim::CampaignManifest, std::vector<sim::KpiRow>> merged;
   try {
@@ -312,12 +408,21 @@ int runMerge(const Options& o) {
   try {
     const sim::OutputLock lock(o.out_dir);
     sim::writeCampaign(o.out_dir, merged.first, merged.second, true);
+    if (!mergeTracks(o.inputs, merged.second, o.out_dir) && !o.quiet) {
+      std::printf("tracks     none (a shard has no %s)\n", kTracksFile);
+    }
+    const std::string resolved = o.inputs[0] + "/scenario.json";
+    if (std::filesystem::exists(resolved)) {  // the same in every shard (the manifests' hashes agree)
+      writeText(o.out_dir + "/scenario.json", sim::readInputFile(resolved, kMaxTracksBytes, "resolved scenario"));
+    }
     if (o.plots) {
       auvlos::apps::runPlotScript(kTool, "plot_campaign.py", o.out_dir, o.quiet, "the tables are");
     }
-  } catch (const sim::OutputError& e) {
-    sim::printError(kTool, e.what());
-    return sim::kExitOutputError;
+    if (o.view) {
+      auvlos::apps::runViewScript(kTool, o.out_dir, o.quiet, "the tables are");
+    }
+  } catch (...) {
+    return fileFailure(std::current_exception());
   }
   return report(merged.second, merged.first, o.out_dir, 0.0, o.quiet, o.fail_on_failed_runs);
 }
@@ -358,12 +463,6 @@ void checkOverrides(const Options& o, const sim::Scenario& base) {
 
 /// The rows kept as runs finish, in the output folder until the campaign is complete.
 constexpr const char* kKeptFile = "kpi.partial.csv";
-
-void writeText(const std::string& path, const std::string& text) {
-  sim::AtomicFile f(path);
-  f.stream() << text;
-  f.commit();
-}
 
 /// With --resume, the runs the folder already holds (kept rows, or the whole table of a
 /// finished shard), after checking that its campaign.json describes this very campaign.
@@ -428,20 +527,29 @@ int runCampaign(const Options& o) {
   }
 
   sim::CampaignRunOptions run;
-  std::ofstream kept;  // kpi.partial.csv: each row as its run finishes
+  std::ofstream kept;         // kpi.partial.csv: each row as its run finishes
+  std::ofstream kept_tracks;  // tracks.partial.csv: each track as its run finishes, before its row
   try {
     run.done = keptRows(o, manifest, out_dir);
+    // The tracks of the runs kept (a resume): those of the other runs go, they are flown again.
+    std::map<std::size_t, std::string> tracks = tracksOf(out_dir + "/" + kKeptTracksFile, run.done);
+    if (tracks.empty()) {
+      tracks = tracksOf(out_dir + "/" + kTracksFile, run.done);
+    }
     writeText(out_dir + "/campaign.json", sim::toJson(manifest));
+    writeResolved(out_dir, scenario);
     kept = openKept(out_dir + "/" + kKeptFile, run.done);
-  } catch (const sim::CampaignError& e) {
-    sim::printError(kTool, e.what());
-    return sim::kExitBadInput;
-  } catch (const sim::InputFileError& e) {
-    sim::printError(kTool, e.what());
-    return sim::kExitBadInput;
-  } catch (const sim::OutputError& e) {
-    sim::printError(kTool, e.what());
-    return sim::kExitOutputError;
+    kept_tracks.open(out_dir + "/" + kKeptTracksFile, std::ios::trunc);
+    kept_tracks << sim::trackCsvHeader() << "\n";
+    for (const auto& t : tracks) {
+      kept_tracks << t.second;
+    }
+    kept_tracks.flush();
+    if (!kept_tracks) {
+      throw sim::OutputError("cannot write " + out_dir + "/" + kKeptTracksFile);
+    }
+  } catch (...) {
+    return fileFailure(std::current_exception());
   }
 
   std::signal(SIGINT, onSignal);
@@ -452,6 +560,9 @@ int runCampaign(const Options& o) {
   run.stop = &g_stop;
   run.progress = [&progress](std::size_t done, std::size_t total) { progress.update(done, total); };
   run.on_row = [&kept](const sim::KpiRow& row) { kept << sim::toKpiCsvLine(row) << std::flush; };
+  run.on_track = [&kept_tracks](std::size_t r, const std::vector<sim::TrackSample>& track) {
+    kept_tracks << sim::toTrackCsvLines(r, track) << std::flush;
+  };
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<sim::KpiRow> rows;
   try {
@@ -466,11 +577,12 @@ int runCampaign(const Options& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const sim::RunRange range = sim::shardRange(o.config.runs, o.shard);
   const bool whole = o.shard.count == 1;
-  if (!kept) {
-    sim::printError(kTool, "could not keep the finished runs in " + out_dir + "/" + kKeptFile);
+  if (!kept || !kept_tracks) {
+    sim::printError(kTool, "could not keep the finished runs in " + out_dir + "/" + (kept ? kKeptTracksFile : kKeptFile));
     return sim::kExitOutputError;
   }
   kept.close();
+  kept_tracks.close();
   if (rows.size() != range.end - range.begin) {
     sim::printError(kTool, "interrupted: the finished runs are kept in " + out_dir + "/" + kKeptFile +
                                "; the same command with --resume flies the others");
@@ -478,7 +590,15 @@ int runCampaign(const Options& o) {
   }
   try {
     sim::writeCampaign(out_dir, manifest, rows, whole);
+    writeTracks(out_dir, tracksOf(out_dir + "/" + kKeptTracksFile, rows));
     std::filesystem::remove(out_dir + "/" + kKeptFile);
+    std::filesystem::remove(out_dir + "/" + kKeptTracksFile);
+  } catch (const sim::CampaignError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
+  } catch (const sim::InputFileError& e) {
+    sim::printError(kTool, e.what());
+    return sim::kExitOutputError;
   } catch (const std::filesystem::filesystem_error& e) {
     sim::printError(kTool, e.what());
     return sim::kExitOutputError;
@@ -488,6 +608,9 @@ int runCampaign(const Options& o) {
   }
   if (whole && o.plots) {
     auvlos::apps::runPlotScript(kTool, "plot_campaign.py", out_dir, o.quiet, "the tables are");
+  }
+  if (whole && o.view) {
+    auvlos::apps::runViewScript(kTool, out_dir, o.quiet, "the tables are");
   }
   if (!o.quiet) {
     std::printf("threads    %u\n", o.threads != 0 ? o.threads : sim::defaultThreads());

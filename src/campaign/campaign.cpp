@@ -283,10 +283,12 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
       }
       const std::size_t i = todo[k];
       KpiRow row;
+      const bool tracked = options.on_track && range.begin + i < kMaxTrackedRuns;
+      TrackRecorder track(trackInterval(base));
       try {
         const RunDraw draw = drawRun(config, base, range.begin + i);
         Observer quiet;
-        row = kept(kpiOf(draw, runScenario(applyDraw(base, draw), quiet)));
+        row = kept(kpiOf(draw, runScenario(applyDraw(base, draw), tracked ? track : quiet)));
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) {
@@ -296,6 +298,9 @@ std::vector<KpiRow> runCampaign(const Scenario& base, const CampaignConfig& conf
         return;
       }
       const std::lock_guard<std::mutex> lock(mutex);
+      if (tracked) {
+        options.on_track(range.begin + i, track.samples());
+      }
       if (options.on_row) {
         options.on_row(row);
       }

@@ -111,7 +111,7 @@ elseif(MODE STREQUAL "merge")
   if(NOT rc EQUAL 2 OR NOT err MATCHES "was flown from another scenario")
     message(FATAL_ERROR "merge of a shard of an edited scenario: exit '${rc}' (expected 2), stderr: ${err}")
   endif()
-  foreach(f kpi.csv summary.json campaign.json)
+  foreach(f kpi.csv summary.json campaign.json tracks.csv scenario.json)
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/cli_whole/${f} ${WORK}/cli_merged/${f}
                     RESULT_VARIABLE differ)
     if(differ)

@@ -56,9 +56,14 @@ def main(argv):
         rows = f.read().splitlines()[1:]
     check(runs // 10 <= len(rows) < runs, f"the stopped campaign kept {len(rows)} of {runs} runs")
     check(not os.path.exists(os.path.join(part, "kpi.csv")), "a stopped campaign wrote kpi.csv")
-    # A later SIGKILL cuts a line short: the resume drops it.
+    # A later SIGKILL cuts a line short: the resume drops it. The tracks file too, and a
+    # track of a run whose row was not kept (killed between the two) is flown again, once.
     with open(kept, "a", encoding="utf-8") as f:
         f.write("99,12345,0.1")
+    kept_tracks = os.path.join(part, "tracks.partial.csv")
+    check(os.path.exists(kept_tracks), "the stopped campaign kept no tracks.partial.csv")
+    with open(kept_tracks, "a", encoding="utf-8") as f:
+        f.write(f"{runs - 1},0.00,1.00,2.00,3.00,0.00\n{runs - 1},5.00,1.")
 
     # --resume with another campaign's command is refused; with the same it completes.
     r = subprocess.run([exe, scenario, "--runs", str(runs), "--seed", "6", "--set", "sim.t_max_s=60", "--no-plots",
@@ -67,10 +72,18 @@ def main(argv):
     check(r.returncode == 2 and "another campaign" in r.stderr, f"resume of another campaign: {r.returncode} {r.stderr}")
     r = subprocess.run(common + ["--threads", "2", "--out", part, "--resume"], capture_output=True, text=True)
     check(r.returncode == 0, f"resumed campaign: exit {r.returncode}: {r.stderr}")
-    for name in ("kpi.csv", "summary.json", "campaign.json"):
+    for name in ("kpi.csv", "summary.json", "campaign.json", "tracks.csv"):
         with open(os.path.join(whole, name), "rb") as a, open(os.path.join(part, name), "rb") as b:
             check(a.read() == b.read(), f"{name} of the resumed campaign differs from the whole run's")
     check(not os.path.exists(kept), "kpi.partial.csv left after the resume")
+    check(not os.path.exists(kept_tracks), "tracks.partial.csv left after the resume")
+    with open(os.path.join(whole, "tracks.csv"), encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    # 60 s at one sample every 5 s: t = 0, 5, ..., 60 (the last sample) for each of the runs.
+    check(lines[0] == "run,t_s,x_m,y_m,z_m,y_e_m" and len(lines) == 1 + runs * 13,
+          f"tracks.csv: {len(lines) - 1} samples of {runs} runs, expected 13 each")
+    check([float(line.split(",")[1]) for line in lines[1:14]] == [5.0 * k for k in range(13)],
+          f"the first run's samples are not every 5 s: {lines[1:14]}")
 
     # Threads: the affinity mask, and SLURM_CPUS_PER_TASK.
     small = [exe, scenario, "--runs", "2", "--set", "sim.t_max_s=5", "--no-plots"]

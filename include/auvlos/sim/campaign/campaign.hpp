@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "auvlos/sim/campaign/tracks.hpp"
 #include "auvlos/sim/scenario/scenario.hpp"
 
 namespace auvlos::sim {
@@ -129,6 +130,9 @@ struct CampaignRunOptions {
   /// Called with each row as its run finishes (in finish order, one call at a time), so a
   /// caller can keep it at once: a shard stopped or killed later keeps its finished runs.
   std::function<void(const KpiRow&)> on_row;
+  /// Called with the track (tracks.hpp) of each run with an index below kMaxTrackedRuns as it
+  /// finishes, just before on_row, one call at a time; unset, no track is kept.
+  std::function<void(std::size_t run, const std::vector<TrackSample>&)> on_track;
   /// Called after each finished run with (runs done, runs in this shard); from worker
   /// threads, one call at a time.
   std::function<void(std::size_t, std::size_t)> progress;
