@@ -53,6 +53,24 @@ add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos.pyi"
   DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/auvlos.pyi" VERBATIM)
 add_custom_target(auvlos_python_stub DEPENDS "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos.pyi")
 add_dependencies(auvlos_python auvlos_python_stub)
+# auvlos.view(result) is the page generator of the tools (apps/view/auvview.py), as the package
+# auvlos_view beside the module: its __init__.py, with the files it inlines.
+get_property(auvlos_view_files GLOBAL PROPERTY AUVLOS_VIEW_FILES)
+set(auvlos_view_site "${CMAKE_CURRENT_BINARY_DIR}/site/auvlos_view")
+set(auvlos_view_copies "")
+foreach(file IN LISTS auvlos_view_files)
+  get_filename_component(name ${file} NAME)
+  if(name STREQUAL "auvview.py")
+    set(name "__init__.py")
+  endif()
+  add_custom_command(OUTPUT "${auvlos_view_site}/${name}"
+                     COMMAND ${CMAKE_COMMAND} -E copy ${file} "${auvlos_view_site}/${name}" DEPENDS ${file} VERBATIM)
+  list(APPEND auvlos_view_copies "${auvlos_view_site}/${name}")
+endforeach()
+if(auvlos_view_copies)
+  add_custom_target(auvlos_python_view DEPENDS ${auvlos_view_copies})
+  add_dependencies(auvlos_python auvlos_python_view)
+endif()
 
 # Where `cmake --install` puts the module, relative to the prefix: the interpreter's own
 # layout (Debian: lib/python3.X/dist-packages, which /usr/bin/python3 searches under /usr/local).
@@ -74,4 +92,7 @@ set(AUVLOS_PYTHON_INSTALL_DIR "${auvlos_py_platlib}" CACHE STRING
 # OPTIONAL: an install after a build of the tools only (cmake/demo.sh) leaves the module out.
 install(TARGETS auvlos_python LIBRARY DESTINATION "${AUVLOS_PYTHON_INSTALL_DIR}" COMPONENT python OPTIONAL)
 install(FILES auvlos.pyi DESTINATION "${AUVLOS_PYTHON_INSTALL_DIR}" COMPONENT python)
+if(auvlos_view_copies)
+  install(FILES ${auvlos_view_copies} DESTINATION "${AUVLOS_PYTHON_INSTALL_DIR}/auvlos_view" COMPONENT python)
+endif()
 

@@ -391,6 +391,7 @@ struct PyRunResult {
   py::object log;      ///< dict of arrays, or None
   py::object path_ned_m;
   std::optional<std::string> out_dir;
+  std::string resolved_scenario;  ///< scenario.json's text (for auvlos.view)
 };
 
 struct PyCampaignResult {
@@ -490,6 +491,7 @@ PyRunResult runOne(const ScenarioHandle& h, bool log, const py::object& out_dir,
   out.log = log ? py::object(observer->columns()) : py::none();
   out.path_ned_m = pathArray(result.path_ned_m);
   out.out_dir = dir;
+  out.resolved_scenario = sim::resolvedScenarioJson(s, result.path_ned_m);
   return out;
 }
 
@@ -742,6 +744,8 @@ no lines, so a message reads "<dict>: key 'guidance.lookahead_m': must be > 0 (g
                     "dict {CSV column name: 1-D array} (see LOG_COLUMNS), or None with log=False")
       .def_readonly("path_ned_m", &PyRunResult::path_ned_m, "waypoints flown, (n, 3) NED [m] (planned ones for a planner)")
       .def_readonly("out_dir", &PyRunResult::out_dir, "folder written, or None")
+      .def_readonly("resolved_scenario", &PyRunResult::resolved_scenario,
+                    "the resolved scenario as JSON text (what scenario.json holds)")
       .def_property_readonly("reached", [](const PyRunResult& r) { return r.status == "completed"; })
       .def("__repr__", [](const PyRunResult& r) { return "<auvlos.RunResult " + r.status + ">"; });
 

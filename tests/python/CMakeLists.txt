@@ -15,7 +15,8 @@ set(AUVLOS_PYTEST_FILES
   test_example
   test_install
   test_runs_release_the_gil
-  test_run_interrupt)
+  test_run_interrupt
+  test_view)
 set(skip "")
 if(NOT TARGET auvlos_python)
   set(skip "the Python module is not built (AUVLOS_BUILD_PYTHON off, or no pybind11: cmake/deps.sh python)")

@@ -18,15 +18,20 @@ def test_install_component_python_into_a_prefix(tmp_path):
     site = tmp_path / rel
     assert (site / "auvlos.pyi").is_file()
     assert len(list(site.glob("auvlos.cpython-*.so"))) == 1
-    assert sorted(p.name for p in tmp_path.rglob("*") if p.is_file()) == sorted(p.name for p in site.iterdir())
+    # Only the module, its stub and the page generator auvlos.view uses (the package auvlos_view).
+    installed = sorted(str(p.relative_to(site)) for p in tmp_path.rglob("*") if p.is_file())
+    assert [p for p in installed if not p.startswith("auvlos_view/")] == sorted(
+        p.name for p in site.iterdir() if p.is_file())
+    assert "auvlos_view/__init__.py" in installed and "auvlos_view/auvview_run.js" in installed
     if "dist-packages" in rel:  # Debian: the default prefix /usr/local is on the interpreter's path
         assert any(p == f"/usr/local/{rel}" for p in sys.path), (rel, sys.path)
     env = dict(os.environ, PYTHONPATH=str(site))
     check = ("import auvlos, pathlib, sys; p = pathlib.Path(auvlos.__file__); "
              "assert p.parent == pathlib.Path(sys.argv[1]), p; "
-             "print(auvlos.run(auvlos.load_scenario(sys.argv[2]), log=False).status)")
+             "r = auvlos.run(auvlos.load_scenario(sys.argv[2])); print(r.status); "
+             "print(pathlib.Path(auvlos.view(r, path='v.html')).stat().st_size > 100000)")
     scenario = os.path.join(os.environ["AUVLOS_SOURCE_DIR"], "scenarios", "three_wp.yaml")
     out = subprocess.run([sys.executable, "-c", check, str(site), scenario], capture_output=True, text=True,
                          env=env, cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "completed"
+    assert out.stdout.split() == ["completed", "True"]
