@@ -15,9 +15,10 @@ bash cmake/deps.sh build plots
 cmake --preset release -B "$BUILD_ROOT/release" >/dev/null
 cmake --build "$BUILD_ROOT/release" -j"$JOBS" --target auvsim auvcampaign auvreplay auvfields auvlos_c
 
-# auvsim prints the summary, writes out/three_wp/{log.csv,summary.json} and draws the run's
-# figures there (apps/auvsim/plot_run.py); its exit code is the mission's (0 = completed).
+# auvsim prints the summary, writes out/three_wp/{log.csv,summary.json}, draws the run's
+# figures there (apps/auvsim/plot_run.py) and its page view.html (apps/view/auvview.py); its
+# exit code is the mission's (0 = completed).
 "$BUILD_ROOT/release/apps/auvsim/auvsim" scenarios/three_wp.yaml --out out/three_wp
 "$BUILD_ROOT/release/apps/fields/auvfields" out/fields
 /usr/bin/python3 apps/fields/plot_fields.py out/fields
-echo "demo: run log, summary and plots in out/three_wp/, field figures in out/fields/"
+echo "demo: run log, summary, plots and the page view.html in out/three_wp/, field figures in out/fields/"

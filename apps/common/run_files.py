@@ -43,7 +43,7 @@ def iter_rows(path, required, optional=(), text=()):
     (line number, values) per data row."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
-            reader = csv.reader(f)
+            reader = csv.reader(bounded_lines(f, path))
             header = next(reader, None)
             if not header:
                 raise InputError(f"{path}: empty file (no header)")
@@ -69,6 +69,23 @@ def iter_rows(path, required, optional=(), text=()):
         raise InputError(f"cannot read {path}: {exc.strerror}") from None
     except (UnicodeDecodeError, csv.Error) as exc:
         raise InputError(f"{path}: not a CSV text file ({exc})") from None
+
+
+MAX_LINE_CHARS = 1 << 20  # a log line is about 700 characters; a longer one is refused unread
+
+
+def bounded_lines(f, path):
+    """The lines of a text file, each read only up to MAX_LINE_CHARS: an endless line is an
+    error, not a whole file in memory."""
+    n = 0
+    while True:
+        line = f.readline(MAX_LINE_CHARS + 1)
+        if not line:
+            return
+        n += 1
+        if len(line) > MAX_LINE_CHARS:
+            raise InputError(f"{path}:{n}: a line longer than {MAX_LINE_CHARS} characters")
+        yield line
 
 
 def check_times(path, t):

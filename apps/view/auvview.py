@@ -14,9 +14,9 @@ The JavaScript libraries are Debian's, inlined when the page is made: three.js (
 and dygraphs (libjs-dygraphs), from /usr/share/javascript (AUVLOS_JAVASCRIPT_DIR overrides it);
 nothing is fetched. Python's standard library only.
 
-Exit codes: 0 written; 2 missing or garbled input (one message naming the file); 3 a library
-is missing (nothing written; with --skip-missing-libraries a note and 0); 4 the page could
-not be written. Also a module: view(result) for auvlos.view (the Python module).
+Exit codes (docs/exit-codes.md): 0 written; 2 missing or garbled input (one message naming
+the file); 3 the page could not be written; 4 a library is missing (nothing written; with
+--skip-missing-libraries a note and 0). Also a module: view(result) for auvlos.view (the Python module).
 """
 
 import argparse
@@ -40,8 +40,8 @@ InputError = run_files.InputError
 
 EXIT_WRITTEN = 0
 EXIT_BAD_INPUT = 2
-EXIT_NO_LIBRARY = 3
-EXIT_OUTPUT = 4
+EXIT_OUTPUT = 3
+EXIT_NO_LIBRARY = 4
 
 PAGE_NAME = "view.html"
 # Most log rows a run's page holds: a longer log is shown decimated (every k-th row, the
@@ -145,9 +145,10 @@ def read_json(path, what):
 
 
 def count_lines(path):
+    """Newlines in a file, counted in 1 MiB blocks (memory does not grow with a line's length)."""
     try:
         with open(path, "rb") as f:
-            return sum(1 for _ in f)
+            return sum(block.count(b"\n") for block in iter(lambda: f.read(1 << 20), b""))
     except OSError as exc:
         raise InputError(f"cannot read {path}: {exc.strerror}") from None
 
@@ -556,8 +557,8 @@ HELP_EPILOG = """folders:
 libraries: three.js (libjs-three) and dygraphs (libjs-dygraphs) from /usr/share/javascript
 (or $AUVLOS_JAVASCRIPT_DIR), inlined into the page.
 
-exit codes: 0 written; 2 missing or garbled input; 3 a library is missing (nothing
-written; 0 with --skip-missing-libraries); 4 a page could not be written."""
+exit codes: 0 written; 2 missing or garbled input; 3 a page could not be written;
+4 a library is missing (nothing written; 0 with --skip-missing-libraries)."""
 
 
 def main(argv):
@@ -572,14 +573,16 @@ def main(argv):
     args = parser.parse_args(argv)
     if args.out and len(args.folders) != 1:
         parser.error("--out takes one DIR")
-    for folder in args.folders:
+    code = EXIT_WRITTEN
+    for folder in args.folders:  # each folder on its own: one that fails does not stop the others
         target = args.out or os.path.join(folder, PAGE_NAME)
         try:
             text = make_page(folder)
             write_page(target, text)
         except InputError as exc:
             print(f"auvview: {exc}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+            code = max(code, EXIT_BAD_INPUT)
+            continue
         except LibraryMissing as exc:
             if args.skip_missing_libraries:
                 if not args.quiet:
@@ -589,10 +592,11 @@ def main(argv):
             return EXIT_NO_LIBRARY
         except OSError as exc:
             print(f"auvview: {exc.strerror}", file=sys.stderr)
-            return EXIT_OUTPUT
+            code = max(code, EXIT_OUTPUT)
+            continue
         if not args.quiet:
             print(f"view            {target} ({len(text.encode('utf-8')) / 1e6:.1f} MB)")
-    return EXIT_WRITTEN
+    return code
 
 
 if __name__ == "__main__":

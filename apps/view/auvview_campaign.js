@@ -156,6 +156,8 @@
     const tr = tracks[String(run)];
     if (tr) {
       selLine = scene.fatLine(tr.t_s.map((_, k) => [tr.x_m[k], tr.y_m[k], tr.z_m[k]]), { color: 0xff8c00, width: 2.5 });
+      selLine.material.depthTest = false; // over the other runs' tracks, which it shares most of its way with
+      selLine.renderOrder = 10;
       const rows = tr.t_s.map((t, k) => [t, tr.z_m[k], tr.y_e_m ? tr.y_e_m[k] : null]);
       figs[0].g.updateOptions({ file: rows.map((r) => [r[0], r[1]]) });
       if (figs[1]) figs[1].g.updateOptions({ file: rows.map((r) => [r[0], r[2]]) });

@@ -159,6 +159,9 @@ var AV = (function () {
     resize() {
       const w = Math.max(200, this.box.clientWidth);
       const h = Math.max(200, this.box.clientHeight);
+      if (this.width === w && this.height === h) return; // (the observer's first call: no change)
+      this.width = w;
+      this.height = h;
       this.renderer.setSize(w, h);
       for (const m of this.fatMaterials) m.resolution.set(w, h);
       this.camera.aspect = w / h;
@@ -223,7 +226,7 @@ var AV = (function () {
         div: this.labels.appendChild(el('div', { class: 'north', text: 'N' })) });
       if (seabedDepth > 0) {
         const bed = new THREE.Mesh(new THREE.PlaneBufferGeometry(2 * half, 2 * half),
-          new THREE.MeshBasicMaterial({ color: 0x9c7a4f, transparent: true, opacity: 0.22, depthWrite: false,
+          new THREE.MeshBasicMaterial({ color: 0xc8a46e, transparent: true, opacity: 0.16, depthWrite: false,
             side: THREE.DoubleSide }));
         bed.position.z = -seabedDepth * this.vertical;
         this.scene.add(bed);

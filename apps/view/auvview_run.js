@@ -220,7 +220,17 @@
       if (L.segment[i] !== L.segment[i - 1]) { switchT.push(t[i]); switchLabel.push(`WP${L.segment[i]}`); }
     }
   }
-  const rowsOf = (cols) => { const rows = new Array(N); for (let i = 0; i < N; i++) rows[i] = [t[i], ...cols.map((c) => c[i])]; return rows; };
+  const rowsOf = (cols) => {
+    const rows = new Array(N);
+    const m = cols.length;
+    for (let i = 0; i < N; i++) {
+      const r = new Array(m + 1);
+      r[0] = t[i];
+      for (let k = 0; k < m; k++) r[k + 1] = cols[k][i];
+      rows[i] = r;
+    }
+    return rows;
+  };
   const common = (extra) => (ctx, area, g) => {
     AV.vlines(ctx, area, g, switchT, '#8c959f', [2, 3], switchLabel);
     if (extra) extra(ctx, area, g);
@@ -346,10 +356,12 @@
   let current = t[0];
   let currentRow = 0;
   let charts = [];
+  let built = false; // the cursors follow a chart's zoom once every chart is there
   charts = specs.map((s) => AV.chart(chartsBox, Object.assign(s, {
     onclick: (e, x) => setTime(x),
-    ondraw: () => AV.placeCursors(charts, current, null) })));
+    ondraw: () => { if (built) AV.placeCursors(charts, current, null); } })));
   for (const c of charts) c.build(); // after all their boxes are laid out
+  built = true;
   performance.mark('auvview:charts');
   AV.link(charts, () => currentRow);
   root.appendChild(el('p', { class: 'hint', text: 'Plots: drag to zoom in time (all plots follow), double-click to ' +

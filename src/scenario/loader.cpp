@@ -957,7 +957,7 @@ const std::vector<Entry>& schema() {
                      "output folder (relative to the working directory)"));
     t.push_back(boolean("outputs.csv", AUVLOS_REF(outputs.csv), "write log.csv"));
     t.push_back(boolean("outputs.summary_json", AUVLOS_REF(outputs.summary_json), "write summary.json"));
-    t.push_back(boolean("outputs.plots", AUVLOS_REF(outputs.plots), "run the plot script after the run"));
+    t.push_back(boolean("outputs.plots", AUVLOS_REF(outputs.plots), "run the plot script and write view.html after the run"));
     for (const auto& e : t) {
       if (!e.emit) {
         throw std::logic_error("scenario schema: key '" + e.doc.key + "' has no emitter");

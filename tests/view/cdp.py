@@ -87,6 +87,31 @@ class Browser:
         self._log.close()
         shutil.rmtree(self.profile, ignore_errors=True)
 
+    def cpu_seconds(self):
+        """CPU time (user + system) used so far by the browser and all its processes [s]:
+        what a page costs, whatever else the machine is doing."""
+        tick = os.sysconf("SC_CLK_TCK")
+        parent = {}
+        cpu = {}
+        for pid in os.listdir("/proc"):
+            if not pid.isdigit():
+                continue
+            try:
+                with open(f"/proc/{pid}/stat", encoding="utf-8", errors="replace") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            parent[int(pid)] = int(fields[1])
+            cpu[int(pid)] = (int(fields[11]) + int(fields[12])) / tick
+        total = 0.0
+        for pid, t in cpu.items():
+            p = pid
+            while p > 1 and p != self.proc.pid:
+                p = parent.get(p, 0)
+            if p == self.proc.pid:
+                total += t
+        return total
+
     def send(self, method, params=None, session=True):
         self._id += 1
         msg = {"id": self._id, "method": method, "params": params or {}}

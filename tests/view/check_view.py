@@ -4,7 +4,7 @@
   check_view.py data SOURCE_DIR AUVSIM AUVVIEW
       no browser: the page of a real run holds the path flown (a scenario from another folder
       and a --set override), a long log is decimated and says so, the three_wp page's size,
-      hostile inputs (one message, exit 2, nothing written), missing libraries (exit 3, or a
+      hostile inputs (one message, exit 2, nothing written), missing libraries (exit 4, or a
       note with --skip-missing-libraries), the data cannot end its <script> element.
   check_view.py run SOURCE_DIR AUVSIM ARTEFACTS
       a real run's page (written by auvsim itself) in headless Chromium with every request
@@ -176,10 +176,14 @@ MARKER = hexrgb("#ff8c00")    # the vehicle marker, the run picked
 
 
 def open_page(browser, page):
+    """Load the page and wait until it is interactive; also sets browser.page_cpu_s, the CPU
+    time the browser spent from the navigation until then (polling included, a few ms)."""
     url = "file://" + os.path.abspath(page)
     browser.events.clear()
+    cpu0 = browser.cpu_seconds()
     browser.navigate(url)
     ready = browser.wait_for("window.auvview && window.auvview.ready === true", timeout_s=120)
+    browser.page_cpu_s = browser.cpu_seconds() - cpu0
     check(ready, f"{os.path.basename(os.path.dirname(page))}: the page did not become interactive within 120 s")
     browser.pump(0.5)
     return url, ready
@@ -195,6 +199,12 @@ def full_screenshot(browser, path):
 def check_no_problems(browser, url, what):
     problems = browser.problems(url)
     check(not problems, f"{what}: {len(problems)} console errors or requests: " + "; ".join(problems[:5]))
+
+
+def chromium_version(exe):
+    r = run([exe, "--version"])
+    m = re.search(r"Chromium ([0-9.]+)", r.stdout)
+    return m.group(1) if m else ""
 
 
 def chromium_or_skip():
@@ -225,6 +235,7 @@ def check_run_browser(src, auvsim, artefacts):
                 return 1
             check_no_problems(b, url, "run page")
             ready_ms = b.evaluate("window.auvview.readyMs")
+            ready_cpu_s = b.page_cpu_s
             charts = b.evaluate("auvview.charts().map(c => c.id)")
             want = ["errors", "lyapunov", "depth", "heading", "pitch", "speed", "roll", "rudder", "stern",
                     "propeller", "nav"]
@@ -296,9 +307,10 @@ def check_run_browser(src, auvsim, artefacts):
             check_no_problems(b, url3, "page with markup in its name")
             check(b.evaluate("document.querySelector('h1').textContent") == name, "the name is not shown as text")
         size = os.path.getsize(page)
-        record_figures(artefacts, run_page_bytes=size, run_page_ready_ms=ready_ms, load_average=os.getloadavg()[0])
-        print(f"three_wp page: {size / 1e6:.2f} MB, interactive {ready_ms:.0f} ms after navigation start "
-              f"(load average {os.getloadavg()[0]:.1f})")
+        record_figures(artefacts, chromium=chromium_version(exe), run_page_bytes=size, run_page_ready_ms=ready_ms, run_page_ready_cpu_s=ready_cpu_s,
+                       load_average=os.getloadavg()[0])
+        print(f"three_wp page: {size / 1e6:.2f} MB, interactive {ready_ms:.0f} ms after navigation start, "
+              f"{ready_cpu_s:.2f} s of CPU (load average {os.getloadavg()[0]:.1f})")
     return 0
 
 
@@ -335,6 +347,7 @@ def check_campaign_browser(src, auvcampaign, artefacts):
                 return 1
             check_no_problems(b, url, "campaign page")
             ready_ms = b.evaluate("window.auvview.readyMs")
+            ready_cpu_s = b.page_cpu_s
             check(b.evaluate("auvview.failed") == failed, "the page's failed runs differ from kpi.csv's")
             # Pick a failed run from its row in the table.
             pick = failed[-1]
@@ -371,8 +384,9 @@ def check_campaign_browser(src, auvcampaign, artefacts):
                 n = count_near(img, plot, colours, 60)
                 check(n >= 30, f"{c['id']}: only {n} pixels drawn")
         record_figures(artefacts, campaign_page_bytes=os.path.getsize(page), campaign_page_ready_ms=ready_ms,
-                       campaign_runs=len(kpi))
-        print(f"campaign page ({len(kpi)} runs): {os.path.getsize(page) / 1e6:.2f} MB, interactive {ready_ms:.0f} ms")
+                       campaign_page_ready_cpu_s=ready_cpu_s, campaign_runs=len(kpi))
+        print(f"campaign page ({len(kpi)} runs): {os.path.getsize(page) / 1e6:.2f} MB, interactive {ready_ms:.0f} ms, "
+              f"{ready_cpu_s:.2f} s of CPU")
     return 0
 
 
@@ -472,6 +486,8 @@ def check_data(src, auvsim, auvview):
         for what, text, name in cases:
             write(os.path.join(bad, "log.csv"), text)
             expect_failure(view + [bad], 2, name, what)
+        write(os.path.join(bad, "log.csv"), header + "," * (3 << 20) + "\n")  # one endless line of fields
+        expect_failure(view + [bad], 2, "longer than", "a 3 MB line")
         write(os.path.join(bad, "log.csv"), header + "".join(body[:50]))
         for what, text, name in [("summary not JSON", "{nope", "summary.json"),
                                  ("summary nested deeply", "[" * 100000 + "]" * 100000, "summary.json"),
@@ -506,14 +522,14 @@ def check_data(src, auvsim, auvview):
         write(os.path.join(camp, "tracks.csv"), "run,t_s,x_m,y_m,z_m\n0,5,0,0,0\n0,5,1,0,0\n")
         expect_failure(view + [camp], 2, "not increasing", "a track going back in time")
         # Output that cannot be written.
-        expect_failure(view + ["--out", os.path.join(d, "no", "such", "dir", "v.html"), out], 4, "cannot write",
+        expect_failure(view + ["--out", os.path.join(d, "no", "such", "dir", "v.html"), out], 3, "cannot write",
                        "unwritable --out")
 
-        # Missing libraries: exit 3 naming the package, nothing written; a note with
+        # Missing libraries: exit 4 naming the package, nothing written; a note with
         # --skip-missing-libraries (what auvsim asks for).
         env = dict(os.environ, AUVLOS_JAVASCRIPT_DIR=os.path.join(d, "empty"))
         os.unlink(os.path.join(out, "view.html"))
-        expect_failure(view + [out], 3, "libjs-three", "no three.js", env=env)
+        expect_failure(view + [out], 4, "libjs-three", "no three.js", env=env)
         check(not os.path.exists(os.path.join(out, "view.html")), "a page was written without its libraries")
         r = run(view + ["--skip-missing-libraries", out], env=env)
         check(r.returncode == 0 and "skipped" in r.stdout and "libjs-three" in r.stdout,
@@ -599,17 +615,20 @@ def write_docs(src, artefacts):
     with open(os.path.join(artefacts, "view_figures.json"), encoding="utf-8") as f:
         fig = json.load(f)
     table = "\n".join([
-        "| page | size | interactive after |",
+        "| page | size (goal) | interactive after: wall time, CPU time of the browser |",
         "|---|---|---|",
-        f"| three_wp run (`auvsim scenarios/three_wp.yaml`) | {fig['run_page_bytes'] / 1e6:.2f} MB | "
-        f"{fig['run_page_ready_ms'] / 1000:.1f} s |",
+        f"| three_wp run (`auvsim scenarios/three_wp.yaml`) | {fig['run_page_bytes'] / 1e6:.2f} MB (< 3 MB) | "
+        f"{fig['run_page_ready_ms'] / 1000:.1f} s, {fig['run_page_ready_cpu_s']:.1f} s (goal 2 s) |",
         f"| campaign of {fig['campaign_runs']} runs (the browser test's) | {fig['campaign_page_bytes'] / 1e6:.2f} MB | "
-        f"{fig['campaign_page_ready_ms'] / 1000:.1f} s |",
+        f"{fig['campaign_page_ready_ms'] / 1000:.1f} s, {fig['campaign_page_ready_cpu_s']:.1f} s |",
     ] + ([f"| campaign of 1,000 runs of three_wp (`--runs 1000 --seed 1`) | "
-          f"{fig['campaign_1000_page_bytes'] / 1e6:.2f} MB | |"] if "campaign_1000_page_bytes" in fig else []))
-    table += (f"\n\nMeasured with the screenshots (headless Chromium, SwiftShader WebGL, load average "
-              f"{fig['load_average']:.1f} on 2 vCPUs): from navigation start to every plot drawn and the 3-D view "
-              "rendered (`window.auvview.readyMs`).")
+          f"{fig['campaign_1000_page_bytes'] / 1e6:.2f} MB (< 10 MB) | |"] if "campaign_1000_page_bytes" in fig else []))
+    table += (f"\n\nMeasured with the screenshots: headless Chromium {fig.get('chromium', '')}, SwiftShader "
+              f"(software) WebGL, 2 vCPUs at a load average of {fig['load_average']:.1f}. Wall time from navigation "
+              "start to every plot drawn and the 3-D view rendered (`window.auvview.readyMs`); CPU time: user + "
+              "system of all the browser's processes over the same span, which the machine's load does not inflate. "
+              "The sizes are checked by the tests (`view_page_data_path_flown_decimation_and_bad_input`, "
+              "`view_1000_run_campaign_page_under_10_MB`), the times are not (speed is measured, never asserted).")
     doc = os.path.join(src, "docs", "figures.md")
     with open(doc, encoding="utf-8") as f:
         text = f.read()
