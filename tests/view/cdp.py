@@ -88,29 +88,45 @@ class Browser:
         shutil.rmtree(self.profile, ignore_errors=True)
 
     def cpu_seconds(self):
-        """CPU time (user + system) used so far by the browser and all its processes [s]:
-        what a page costs, whatever else the machine is doing."""
+        """CPU time (user + system) used so far by each of the browser's processes:
+        {pid: (type, seconds)}, the type "renderer", "gpu-process", "browser", ... What a page
+        costs, whatever else the machine is doing."""
         tick = os.sysconf("SC_CLK_TCK")
-        parent = {}
-        cpu = {}
+        parent, cpu, kind = {}, {}, {}
         for pid in os.listdir("/proc"):
             if not pid.isdigit():
                 continue
             try:
                 with open(f"/proc/{pid}/stat", encoding="utf-8", errors="replace") as f:
                     fields = f.read().rsplit(")", 1)[1].split()
+                with open(f"/proc/{pid}/cmdline", encoding="utf-8", errors="replace") as f:
+                    args = f.read().replace("\0", " ").split()  # chromium rewrites its title
             except OSError:
                 continue
             parent[int(pid)] = int(fields[1])
             cpu[int(pid)] = (int(fields[11]) + int(fields[12])) / tick
-        total = 0.0
+            kind[int(pid)] = next((a[7:] for a in args if a.startswith("--type=")), "browser")
+        mine = {}
         for pid, t in cpu.items():
             p = pid
             while p > 1 and p != self.proc.pid:
                 p = parent.get(p, 0)
             if p == self.proc.pid:
-                total += t
-        return total
+                mine[pid] = (kind[pid], t)
+        return mine
+
+    @staticmethod
+    def cpu_spent(before, after):
+        """CPU time between two cpu_seconds(): the busiest renderer (the page's; the others are
+        idle tabs and spares), the GPU process, the browser and the rest [s]."""
+        spent = {}
+        for pid, (k, t) in after.items():
+            d = t - before.get(pid, (k, 0.0))[1]
+            if k == "renderer":
+                spent[k] = max(spent.get(k, 0.0), d)
+            else:
+                spent[k] = spent.get(k, 0.0) + d
+        return {k: round(v, 2) for k, v in spent.items() if v > 0}
 
     def send(self, method, params=None, session=True):
         self._id += 1

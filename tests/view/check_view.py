@@ -183,7 +183,7 @@ def open_page(browser, page):
     cpu0 = browser.cpu_seconds()
     browser.navigate(url)
     ready = browser.wait_for("window.auvview && window.auvview.ready === true", timeout_s=120)
-    browser.page_cpu_s = browser.cpu_seconds() - cpu0
+    browser.page_cpu_s = browser.cpu_spent(cpu0, browser.cpu_seconds())
     check(ready, f"{os.path.basename(os.path.dirname(page))}: the page did not become interactive within 120 s")
     browser.pump(0.5)
     return url, ready
@@ -310,7 +310,7 @@ def check_run_browser(src, auvsim, artefacts):
         record_figures(artefacts, chromium=chromium_version(exe), run_page_bytes=size, run_page_ready_ms=ready_ms, run_page_ready_cpu_s=ready_cpu_s,
                        load_average=os.getloadavg()[0])
         print(f"three_wp page: {size / 1e6:.2f} MB, interactive {ready_ms:.0f} ms after navigation start, "
-              f"{ready_cpu_s:.2f} s of CPU (load average {os.getloadavg()[0]:.1f})")
+              f"CPU {ready_cpu_s} s (load average {os.getloadavg()[0]:.1f})")
     return 0
 
 
@@ -386,7 +386,7 @@ def check_campaign_browser(src, auvcampaign, artefacts):
         record_figures(artefacts, campaign_page_bytes=os.path.getsize(page), campaign_page_ready_ms=ready_ms,
                        campaign_page_ready_cpu_s=ready_cpu_s, campaign_runs=len(kpi))
         print(f"campaign page ({len(kpi)} runs): {os.path.getsize(page) / 1e6:.2f} MB, interactive {ready_ms:.0f} ms, "
-              f"{ready_cpu_s:.2f} s of CPU")
+              f"CPU {ready_cpu_s} s")
     return 0
 
 
@@ -614,19 +614,22 @@ def write_docs(src, artefacts):
         print(f"wrote {rel}")
     with open(os.path.join(artefacts, "view_figures.json"), encoding="utf-8") as f:
         fig = json.load(f)
+    def cpu(c):
+        return f"{c.get('renderer', 0.0):.1f} s, {c.get('gpu-process', 0.0):.1f} s"
     table = "\n".join([
-        "| page | size (goal) | interactive after: wall time, CPU time of the browser |",
-        "|---|---|---|",
+        "| page | size (goal) | interactive after (wall time) | CPU time until then: the page's renderer, the software WebGL (GPU process) |",
+        "|---|---|---|---|",
         f"| three_wp run (`auvsim scenarios/three_wp.yaml`) | {fig['run_page_bytes'] / 1e6:.2f} MB (< 3 MB) | "
-        f"{fig['run_page_ready_ms'] / 1000:.1f} s, {fig['run_page_ready_cpu_s']:.1f} s (goal 2 s) |",
+        f"{fig['run_page_ready_ms'] / 1000:.1f} s (goal: 2 s) | {cpu(fig['run_page_ready_cpu_s'])} |",
         f"| campaign of {fig['campaign_runs']} runs (the browser test's) | {fig['campaign_page_bytes'] / 1e6:.2f} MB | "
-        f"{fig['campaign_page_ready_ms'] / 1000:.1f} s, {fig['campaign_page_ready_cpu_s']:.1f} s |",
+        f"{fig['campaign_page_ready_ms'] / 1000:.1f} s | {cpu(fig['campaign_page_ready_cpu_s'])} |",
     ] + ([f"| campaign of 1,000 runs of three_wp (`--runs 1000 --seed 1`) | "
-          f"{fig['campaign_1000_page_bytes'] / 1e6:.2f} MB (< 10 MB) | |"] if "campaign_1000_page_bytes" in fig else []))
-    table += (f"\n\nMeasured with the screenshots: headless Chromium {fig.get('chromium', '')}, SwiftShader "
-              f"(software) WebGL, 2 vCPUs at a load average of {fig['load_average']:.1f}. Wall time from navigation "
-              "start to every plot drawn and the 3-D view rendered (`window.auvview.readyMs`); CPU time: user + "
-              "system of all the browser's processes over the same span, which the machine's load does not inflate. "
+          f"{fig['campaign_1000_page_bytes'] / 1e6:.2f} MB (< 10 MB) | | |"] if "campaign_1000_page_bytes" in fig else []))
+    table += (f"\n\nMeasured with the screenshots: headless Chromium {fig.get('chromium', '')}, 2 vCPUs at a load "
+              f"average of {fig['load_average']:.1f}. Wall time: from navigation start to every plot drawn and the "
+              "3-D view rendered (`window.auvview.readyMs`), stretched by the load. CPU time, user + system over the "
+              "same span: of the page's renderer process, and of the GPU process, where SwiftShader draws the WebGL "
+              "in software (a machine with a GPU spends next to nothing there); the load inflates these far less. "
               "The sizes are checked by the tests (`view_page_data_path_flown_decimation_and_bad_input`, "
               "`view_1000_run_campaign_page_under_10_MB`), the times are not (speed is measured, never asserted).")
     doc = os.path.join(src, "docs", "figures.md")
