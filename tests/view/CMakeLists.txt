@@ -22,16 +22,22 @@ add_test(NAME view_run_page_in_headless_chromium
          COMMAND ${AUVLOS_VIEW_PYTHON} ${check} run ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvsim> ${artefacts})
 add_test(NAME view_campaign_page_in_headless_chromium
          COMMAND ${AUVLOS_VIEW_PYTHON} ${check} campaign ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvcampaign> ${artefacts})
-add_test(NAME view_1000_run_campaign_page_under_10_MB
-         COMMAND ${AUVLOS_VIEW_PYTHON} ${check} size ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvcampaign> ${auvview}
-                 ${artefacts})
 set_tests_properties(view_page_data_path_flown_decimation_and_bad_input view_run_page_in_headless_chromium
-                     view_campaign_page_in_headless_chromium view_1000_run_campaign_page_under_10_MB
+                     view_campaign_page_in_headless_chromium
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS view)
+set_tests_properties(view_run_page_in_headless_chromium view_campaign_page_in_headless_chromium
+                     PROPERTIES RESOURCE_LOCK view_figures)
+# The page of 1,000 runs: a size, the same in every build, so not in the sanitizer build (where
+# the 1,000 runs alone take longer than the test may).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  add_test(NAME view_1000_run_campaign_page_under_10_MB
+           COMMAND ${AUVLOS_VIEW_PYTHON} ${check} size ${PROJECT_SOURCE_DIR} $<TARGET_FILE:auvcampaign> ${auvview}
+                   ${artefacts})
+  set_tests_properties(view_1000_run_campaign_page_under_10_MB
+                       PROPERTIES TIMEOUT 900 LABELS view RESOURCE_LOCK view_figures)
+endif()
 # The two browser tests write view_figures.json in turn.
 set_tests_properties(view_campaign_page_in_headless_chromium PROPERTIES DEPENDS view_run_page_in_headless_chromium)
-set_tests_properties(view_run_page_in_headless_chromium view_campaign_page_in_headless_chromium
-                     view_1000_run_campaign_page_under_10_MB PROPERTIES RESOURCE_LOCK view_figures)
 
 # The screenshots of docs/figures.md: drawn by the browser tests, copied by
 #   cmake --build build/release --target view_docs_screenshots
