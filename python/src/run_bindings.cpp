@@ -72,6 +72,7 @@ struct PyRunResult {
   py::object log;      ///< dict of arrays, or None
   py::object path_ned_m;
   std::optional<std::string> out_dir;
+  std::string resolved_scenario;  ///< scenario.json's text (for auvlos.view)
 };
 
 /// Passes a run's events on to another observer and, about every 50 ms of wall time, takes the
@@ -153,6 +154,7 @@ PyRunResult runOne(const ScenarioHandle& h, bool log, const py::object& out_dir,
   out.log = log ? py::object(observer->columns()) : py::none();
   out.path_ned_m = pathArray(result.path_ned_m);
   out.out_dir = dir;
+  out.resolved_scenario = sim::resolvedScenarioJson(s, result.path_ned_m);
   return out;
 }
 
@@ -171,6 +173,8 @@ void bindRuns(py::module_& m) {
                     "dict {CSV column name: 1-D array} (see LOG_COLUMNS), or None with log=False")
       .def_readonly("path_ned_m", &PyRunResult::path_ned_m, "waypoints flown, (n, 3) NED [m] (planned ones for a planner)")
       .def_readonly("out_dir", &PyRunResult::out_dir, "folder written, or None")
+      .def_readonly("resolved_scenario", &PyRunResult::resolved_scenario,
+                    "the resolved scenario as JSON text (what scenario.json holds)")
       .def_property_readonly("reached", [](const PyRunResult& r) { return r.status == "completed"; })
       .def("__repr__", [](const PyRunResult& r) { return "<auvlos.RunResult " + r.status + ">"; });
 
