@@ -105,18 +105,22 @@ stage_asan() {
 }
 
 # Each Cortex-M preset: cross build (warnings as errors), then its ctest checks (symbols of
-# the linked images, QEMU runs, host-vs-target table, size and stack ceilings).
+# the linked images, QEMU runs, host-vs-target table, size and stack ceilings, the
+# firmware-in-the-loop missions flown by auvsim).
 stage_firmware() {
   if [ ! -d cmake/toolchains ]; then
     say "no firmware toolchains (cmake/toolchains/): skipped"
     return 0
   fi
-  local preset host_table=(-DAUVLOS_FW_HOST_TABLE=)
-  # The host side of the host-vs-target table: the release tree's program, brought up to date,
-  # instead of a sub-build per target.
+  local preset host_table=(-DAUVLOS_FW_HOST_TABLE= -DAUVLOS_FW_HOST_AUVSIM=)
+  # The host side of the host-vs-target table and auvsim for the firmware-in-the-loop tests: the
+  # release tree's programs, brought up to date, instead of a sub-build per target.
   if [ -f "$BUILD_ROOT/release/CMakeCache.txt" ] &&
-     cmake --build "$BUILD_ROOT/release" -j"$JOBS" --target fw_table_host >/dev/null 2>&1; then
-    host_table=(-DAUVLOS_FW_HOST_TABLE="$(cd "$BUILD_ROOT/release" && pwd)/apps/firmware/host/fw_table_host")
+     cmake --build "$BUILD_ROOT/release" -j"$JOBS" --target fw_table_host auvsim >/dev/null 2>&1; then
+    local release
+    release=$(cd "$BUILD_ROOT/release" && pwd)
+    host_table=(-DAUVLOS_FW_HOST_TABLE="$release/apps/firmware/host/fw_table_host"
+                -DAUVLOS_FW_HOST_AUVSIM="$release/apps/auvsim/auvsim")
   fi
   for preset in fw-m4 fw-m7; do
     configure "$preset" "${host_table[@]}"

@@ -10,6 +10,9 @@ add_library(auvlos_sim STATIC ${AUVLOS_SIM_SOURCES})
 target_link_libraries(auvlos_sim PUBLIC auvlos::core Boost::headers yaml-cpp PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_features(auvlos_sim PUBLIC cxx_std_17)
 set_property(SOURCE log/version.cpp APPEND PROPERTY COMPILE_DEFINITIONS AUVLOS_VERSION="${PROJECT_VERSION}")
+# The firmware-in-the-loop host models the image with the core in the image's scalar: the same
+# evaluation rules as the firmware builds (no fused multiply-add, sqrt without errno).
+set_property(SOURCE fil/firmware_source.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
 auvlos_set_warnings(auvlos_sim)
 if(AUVLOS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Coverage feedback for the scenario-loader fuzzer (tests/fuzz): the loader is compiled here.

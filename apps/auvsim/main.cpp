@@ -24,6 +24,7 @@
 #include "auvlos/sim/log/spawn.hpp"
 #include "auvlos/sim/log/summary.hpp"
 #include "auvlos/sim/log/tool_main.hpp"
+#include "auvlos/sim/fil/firmware_source.hpp"
 #include "auvlos/sim/plant/performance.hpp"
 #include "auvlos/sim/scenario/loader.hpp"
 #include "auvlos/sim/scenario/run.hpp"
@@ -45,6 +46,13 @@ could not be written (folder not creatable, in use by another run, disk full).
 files: <out>/scenario.json (the resolved scenario, written when the run starts),
 <out>/log.csv, <out>/summary.json.
 
+firmware in the loop (docs/firmware-in-the-loop.md): --firmware IMAGE.elf flies the
+scenario's ticks on a Cortex-M image under qemu-system-arm over the auvlos link; the
+log gains the columns fw_instructions, fw_over_budget, fw_command_ulps,
+fw_nav_age_ticks, link_event, the summary an object "firmware". A link that stops
+answering ends the run as link_lost (exit 1); an image that refuses the scenario,
+exit 2.
+
 plots: after a run with outputs.plots true, auvsim starts
   /usr/bin/python3 plot_run.py <out>
 (no shell), the script beside auvsim in a build tree or in <prefix>/share/auvlos/
@@ -60,6 +68,15 @@ struct Options {
   bool no_plots{false};
   bool quiet{false};
   bool performance{false};
+  std::string firmware;                   ///< --firmware IMAGE.elf
+  std::string firmware_machine;
+  std::string firmware_cpu;
+  std::string firmware_link{"ethernet"};
+  double firmware_budget{0.0};
+  double firmware_clock_hz{25e6};
+  double firmware_timeout_s{10.0};
+  std::vector<std::string> firmware_faults;
+  std::string qemu;
 };
 
 /// Parse the command line; exits 0 for --help and --print-keys, 2 for a bad command line.
@@ -83,6 +100,31 @@ Options parseArgs(int argc, char** argv) {
   app.add_flag("--performance", o.performance,
                "measure the scenario's vehicle open loop (steady speed at the rpm limit, full-rudder "
                "turns at 1.3, 1.5, 2 m/s and speed_mps), print the figures and exit; flies no mission");
+  app.add_option("--firmware", o.firmware,
+                 "fly the ticks on this Cortex-M image under qemu-system-arm (firmware in the loop)")
+      ->type_name("IMAGE.elf");
+  app.add_option("--firmware-machine", o.firmware_machine,
+                 "QEMU machine (default: from the image: Cortex-M4F mps2-an386, Cortex-M7 mps2-an500)")
+      ->type_name("NAME");
+  app.add_option("--firmware-cpu", o.firmware_cpu, "QEMU CPU (default: from the image)")->type_name("NAME");
+  app.add_option("--firmware-link", o.firmware_link,
+                 "the board's interface the link uses: ethernet (default) or uart (slow under QEMU 7.2)")
+      ->check(CLI::IsMember({"ethernet", "uart"}));
+  app.add_option("--firmware-budget", o.firmware_budget,
+                 "instructions a tick may take before it is flagged (default: sim.dt_s x --firmware-clock-hz)")
+      ->type_name("N");
+  app.add_option("--firmware-clock-hz", o.firmware_clock_hz,
+                 "the stated clock of the default budget, one instruction per cycle (default 25e6, the MPS2 board's)")
+      ->type_name("HZ");
+  app.add_option("--firmware-timeout", o.firmware_timeout_s,
+                 "longest wait for an answer of the image, wall clock (default 10 s); then the link is lost")
+      ->type_name("S");
+  app.add_option("--firmware-fault", o.firmware_faults,
+                 "inject a fault of the vehicle bus (repeatable): drop@T, late@T, corrupt@T, stuck@T+D, reset@T "
+                 "(seconds of simulated time)")
+      ->type_name("KIND@T")
+      ->allow_extra_args(false);
+  app.add_option("--qemu", o.qemu, "qemu-system-arm to run (default: the one in PATH)")->type_name("PATH");
   app.add_flag_callback(
       "--print-keys",
       [] {
@@ -94,6 +136,11 @@ Options parseArgs(int argc, char** argv) {
   std::vector<std::string> args = auvlos::apps::argsOf(argc, argv);
   auvlos::apps::parseOrExit(app, args, kTool);
   auvlos::apps::requireUsablePath(kTool, "--out", o.out_dir);
+  auvlos::apps::requireUsablePath(kTool, "--firmware", o.firmware);
+  auvlos::apps::requireUsablePath(kTool, "--qemu", o.qemu);
+  if (o.firmware.empty() && (!o.firmware_faults.empty() || !o.firmware_machine.empty() || !o.firmware_cpu.empty())) {
+    auvlos::apps::usageError(kTool, "--firmware-fault, --firmware-machine and --firmware-cpu need --firmware");
+  }
   return o;
 }
 
@@ -101,8 +148,9 @@ Options parseArgs(int argc, char** argv) {
 /// the samples into the CSV log, which it commits only when the run ended normally.
 class RunFilesObserver : public sim::Observer {
  public:
-  RunFilesObserver(std::string scenario_json, std::unique_ptr<sim::CsvLog> log)
-      : scenario_json_(std::move(scenario_json)), log_(std::move(log)) {}
+  RunFilesObserver(std::string scenario_json, std::unique_ptr<sim::CsvLog> log,
+                   const sim::fil::FirmwareTickSource* firmware)
+      : scenario_json_(std::move(scenario_json)), log_(std::move(log)), firmware_(firmware) {}
   void onStart(const sim::RunStart& start) override {
     if (scenario_json_.empty()) {
       return;
@@ -119,7 +167,8 @@ class RunFilesObserver : public sim::Observer {
   const std::string& error() const { return error_; }
   void onSample(const sim::TickSample& s) override {
     if (log_) {
-      log_->write(s);
+      log_->write(s, firmware_ != nullptr ? sim::fil::FirmwareTickSource::columnValues(firmware_->lastRecord())
+                                          : std::string());
     }
   }
   void commit() {
@@ -132,7 +181,34 @@ class RunFilesObserver : public sim::Observer {
   std::string scenario_json_;
   std::string error_;
   std::unique_ptr<sim::CsvLog> log_;
+  const sim::fil::FirmwareTickSource* firmware_;  ///< its columns follow the host's, or nullptr
 };
+
+/// The firmware-in-the-loop tick source of the command line, or nullptr without --firmware.
+/// Exits 2 on a bad option or image.
+std::unique_ptr<sim::fil::FirmwareTickSource> firmwareSource(const Options& opt) {
+  if (opt.firmware.empty()) {
+    return nullptr;
+  }
+  sim::fil::FirmwareOptions f;
+  f.image = opt.firmware;
+  f.qemu = opt.qemu;
+  f.machine = opt.firmware_machine;
+  f.cpu = opt.firmware_cpu;
+  f.port = opt.firmware_link == "uart" ? sim::fil::LinkPort::kUart : sim::fil::LinkPort::kEthernet;
+  f.budget_instructions = opt.firmware_budget;
+  f.clock_hz = opt.firmware_clock_hz;
+  f.timeout_s = opt.firmware_timeout_s;
+  f.stop = &g_stop;
+  try {
+    for (const std::string& text : opt.firmware_faults) {
+      f.faults.push_back(sim::fil::parseLinkFault(text));
+    }
+    return std::make_unique<sim::fil::FirmwareTickSource>(std::move(f));
+  } catch (const std::invalid_argument& e) {
+    auvlos::apps::usageError(kTool, e.what());
+  }
+}
 
 /// `--performance`: the vehicle's open-loop figures (performance.hpp), one line each.
 int printPerformance(const sim::Scenario& scenario) {
@@ -183,6 +259,7 @@ int run(int argc, char** argv) {
     out_dir = "out/" + scenario.name;
   }
 
+  const std::unique_ptr<sim::fil::FirmwareTickSource> firmware = firmwareSource(opt);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   std::unique_ptr<sim::OutputLock> lock;
@@ -192,21 +269,35 @@ int run(int argc, char** argv) {
       lock = std::make_unique<sim::OutputLock>(out_dir);
     }
     if (csv) {
-      log = std::make_unique<sim::CsvLog>(out_dir + "/log.csv");
+      log = std::make_unique<sim::CsvLog>(
+          out_dir + "/log.csv", firmware ? sim::fil::FirmwareTickSource::columns() : std::vector<std::string>{});
     }
   } catch (const sim::OutputError& e) {
     sim::printError(kTool, e.what());
     return sim::kExitOutputError;
   }
-  RunFilesObserver observer(lock ? out_dir + "/scenario.json" : std::string(), std::move(log));
+  RunFilesObserver observer(lock ? out_dir + "/scenario.json" : std::string(), std::move(log), firmware.get());
   sim::RunOptions run_options;
   run_options.stop = &g_stop;
+  run_options.tick_source = firmware.get();
   sim::RunResult result;
   try {
     result = sim::runScenario(scenario, observer, run_options);
   } catch (const std::invalid_argument& e) {
+    if (g_stop != 0) {
+      sim::printError(kTool, "interrupted; no log written");
+      return sim::exitCode(sim::MissionStatus::kInterrupted);
+    }
     sim::printError("", opt.scenario + ": " + e.what());
     return sim::kExitBadInput;
+  }
+  if (firmware) {
+    firmware->stop();  // QEMU ends with the run
+    result.summary.firmware = firmware->summary();
+    if (firmware->lost()) {
+      sim::printError(kTool, "firmware link lost at " + std::to_string(result.summary.sim_time_s) +
+                                 " s: " + firmware->lostReason());
+    }
   }
   if (!observer.error().empty()) {
     sim::printError(kTool, observer.error());

@@ -86,6 +86,24 @@ target_link_libraries(fw_example_c_${fw} PRIVATE auvlos::c)
 set_target_properties(fw_example_c_${fw} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
 target_link_options(fw_heap_canary_${fw} PRIVATE --specs=nosys.specs)
+# Firmware-in-the-loop images (fil/, docs/firmware-in-the-loop.md): the images' tick (C++) and
+# the C API (C99) behind the auvlos link, served on the board's UART and Ethernet controller
+# (whose address differs between the two MPS2 machines).
+if(AUVLOS_FW_QEMU_MACHINE STREQUAL "mps2-an500")
+  set(fil_eth_base 0xA0000000u)
+else()
+  set(fil_eth_base 0x40200000u)
+endif()
+add_library(fw_fil_board_${fw} OBJECT fil/mps2_board.c fil/link_server.c)
+target_link_libraries(fw_fil_board_${fw} PRIVATE auvlos::core)
+auvlos_fw_compile(fw_fil_board_${fw})
+target_compile_definitions(fw_fil_board_${fw} PRIVATE FIL_ETH_BASE=${fil_eth_base})
+set_target_properties(fw_fil_board_${fw} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+auvlos_fw_image(fw_fil_${fw} fil/fil_main.cpp $<TARGET_OBJECTS:fw_fil_board_${fw}>)
+auvlos_fw_image(fw_fil_c_${fw} fil/fil_main_c.c $<TARGET_OBJECTS:fw_fil_board_${fw}>)
+target_link_libraries(fw_fil_c_${fw} PRIVATE auvlos::c)
+set_target_properties(fw_fil_c_${fw} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                      LINKER_LANGUAGE CXX)
 add_custom_target(fw_${fw} ALL DEPENDS fw_core_${fw} fw_core_full_${fw} fw_header_check_${fw})
 
 # The host table program: the one of a host build when AUVLOS_FW_HOST_TABLE names it (cmake/check.sh
@@ -110,14 +128,40 @@ else()
   set(fw_host_exe ${fw_host_dir}/fw_table_host)
 endif()
 
+# auvsim for the firmware-in-the-loop tests: the one of a host build when AUVLOS_FW_HOST_AUVSIM names
+# it (cmake/check.sh passes the release tree's), else built here by a host sub-build of auvlos
+# (the simulator and auvsim only).
+set(AUVLOS_FW_HOST_AUVSIM "" CACHE FILEPATH
+    "A built auvsim of a host build, for the firmware-in-the-loop tests; empty: build one here")
+if(AUVLOS_FW_HOST_AUVSIM)
+  if(NOT EXISTS ${AUVLOS_FW_HOST_AUVSIM})
+    message(FATAL_ERROR "AUVLOS_FW_HOST_AUVSIM=${AUVLOS_FW_HOST_AUVSIM}: no such file")
+  endif()
+  set(fw_auvsim ${AUVLOS_FW_HOST_AUVSIM})
+else()
+  set(fw_auvsim_dir ${CMAKE_CURRENT_BINARY_DIR}/host-auvsim)
+  ExternalProject_Add(fw_host_auvsim
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}
+    BINARY_DIR ${fw_auvsim_dir}
+    CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DAUVLOS_BUILD_TESTS=OFF -DAUVLOS_BUILD_BENCHMARKS=OFF
+               -DAUVLOS_BUILD_PYTHON=OFF -DAUVLOS_INSTALL=OFF
+    BUILD_COMMAND ${CMAKE_COMMAND} --build . --target auvsim
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    USES_TERMINAL_BUILD ON)
+  set(fw_auvsim ${fw_auvsim_dir}/apps/auvsim/auvsim)
+endif()
+find_program(AUVLOS_FW_PYTHON NAMES python3 REQUIRED)
+
 # --- tests (ctest in this build directory) ---------------------------------------------------
 enable_testing()
 set(fw_qemu_args -DQEMU=${AUVLOS_FW_QEMU} -DMACHINE=${AUVLOS_FW_QEMU_MACHINE}
                  -DCPU=${AUVLOS_FW_QEMU_CPU})
 set(fw_table_out ${CMAKE_CURRENT_BINARY_DIR}/table_${fw}.txt)
+set(fw_fil_figures ${CMAKE_CURRENT_BINARY_DIR}/fil_figures_${fw}.txt)  # the closed loop's (check_fil.py)
 set(p "fw_${fw}: ")
 
-foreach(image fw_example_${fw} fw_example_c_${fw} fw_table_${fw})
+foreach(image fw_example_${fw} fw_example_c_${fw} fw_table_${fw} fw_fil_${fw} fw_fil_c_${fw})
   add_test(NAME "${p}${image} links no heap or C++ runtime symbols"
            COMMAND ${CMAKE_COMMAND} -DNM=${AUVLOS_FW_NM} -DIMAGE=$<TARGET_FILE:${image}>
                    -P ${fw_dir}/cmake/check_symbols.cmake)
@@ -156,9 +200,52 @@ add_test(NAME "${p}figures stay within the committed ceilings"
          COMMAND ${CMAKE_COMMAND} -DTARGET=${fw} -DFIGURES=${fw_table_out}
                  -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_full_${fw}>
                  -DMIN_CORE_OBJECT=$<TARGET_OBJECTS:fw_core_${fw}>
+                 -DFIL_FIGURES=${fw_fil_figures}
                  -DCEILINGS=${fw_dir}/ceilings.cmake
                  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/figures_${fw}.txt
                  -P ${fw_dir}/cmake/check_figures.cmake)
 set_tests_properties("${p}target table matches the host table"
                      "${p}figures stay within the committed ceilings"
                      PROPERTIES FIXTURES_REQUIRED fw_table_${fw})
+
+# Firmware in the loop (docs/firmware-in-the-loop.md): auvsim flies three_wp through the images
+# under QEMU over the link; each case's expected outcome is derived in check_fil.py.
+set(fw_fil_out ${CMAKE_CURRENT_BINARY_DIR}/fil)
+set(fw_three_wp ${PROJECT_SOURCE_DIR}/scenarios/three_wp.yaml)
+# auvlos_fw_fil_test(<name> <case> <image> [args...])
+function(auvlos_fw_fil_test name case image)
+  add_test(NAME "${p}${name}"
+           COMMAND ${AUVLOS_FW_PYTHON} ${fw_dir}/cmake/check_fil.py ${case} --auvsim ${fw_auvsim}
+                   --image $<TARGET_FILE:${image}> --scenario ${fw_three_wp}
+                   --out ${fw_fil_out}/${image}-${case} ${ARGN})
+  set_tests_properties("${p}${name}" PROPERTIES TIMEOUT 900)
+endfunction()
+if(AUVLOS_FW_SCALAR STREQUAL "float")
+  set(fil_case float-three-wp)
+else()
+  set(fil_case double-three-wp)
+endif()
+auvlos_fw_fil_test("three_wp flown through the firmware-in-the-loop image completes like the host run"
+                   ${fil_case} fw_fil_${fw} --figures ${fw_fil_figures})
+set_tests_properties("${p}three_wp flown through the firmware-in-the-loop image completes like the host run"
+                     PROPERTIES FIXTURES_SETUP fw_fil_${fw})
+set_tests_properties("${p}figures stay within the committed ceilings" PROPERTIES FIXTURES_REQUIRED
+                     "fw_table_${fw};fw_fil_${fw}")
+auvlos_fw_fil_test("three_wp flown through the C API firmware-in-the-loop image completes like the host run"
+                   ${fil_case} fw_fil_c_${fw})
+if(AUVLOS_FW_SCALAR STREQUAL "float")
+  # The link's faults, the UART, the budget and the failure paths: once, on the M4F image.
+  auvlos_fw_fil_test("a dropped NAV frame: one dead-reckoned tick, the mission completes" fault-drop fw_fil_${fw})
+  auvlos_fw_fil_test("a late NAV frame: counted late by the image, one dead-reckoned tick" fault-late fw_fil_${fw})
+  auvlos_fw_fil_test("a corrupted byte: the image's CRC refuses the frame, one dead-reckoned tick"
+                     fault-corrupt fw_fil_${fw})
+  auvlos_fw_fil_test("a stuck link for 5 s: commands held, the image dead-reckons and goes stale, resynchronises"
+                     fault-stuck fw_fil_${fw})
+  auvlos_fw_fil_test("the image hung mid-mission: its watchdog resets it, the host resumes the mission"
+                     fault-reset fw_fil_${fw})
+  auvlos_fw_fil_test("the UART link flies the same ticks as the Ethernet link" uart fw_fil_${fw})
+  auvlos_fw_fil_test("a tick over the budget is flagged" budget fw_fil_${fw})
+  auvlos_fw_fil_test("an image that does not answer is refused within the timeout" no-answer fw_fil_${fw}
+                     --other-image $<TARGET_FILE:fw_example_${fw}>)
+  auvlos_fw_fil_test("SIGTERM stops the run and QEMU with it" sigterm fw_fil_${fw})
+endif()

@@ -60,6 +60,9 @@ set(AUVLOS_FW_CEILING_m4_stack_static_max_frame_bytes 352)
 set(AUVLOS_FW_CEILING_m4_tick_stack_painted_bytes 580)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_max 1895)
 set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1470)
+# Closed loop: three_wp flown through fw_fil_m4 (auvsim --firmware), measured 1478 / 1720.
+set(AUVLOS_FW_CEILING_m4_fil_tick_instructions_mean 1540)
+set(AUVLOS_FW_CEILING_m4_fil_tick_instructions_max 1790)
 
 # Cortex-M7, double core
 set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17005)
@@ -73,3 +76,6 @@ set(AUVLOS_FW_CEILING_m7_stack_static_max_frame_bytes 640)
 set(AUVLOS_FW_CEILING_m7_tick_stack_painted_bytes 985)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_max 2060)
 set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1540)
+# Closed loop: three_wp flown through fw_fil_m7, measured 1682 / 2120.
+set(AUVLOS_FW_CEILING_m7_fil_tick_instructions_mean 1750)
+set(AUVLOS_FW_CEILING_m7_fil_tick_instructions_max 2205)

@@ -23,16 +23,20 @@ void appendExactNumber(std::string& out, double value) {
   out.append(buf, res.ptr);
 }
 
-CsvLog::CsvLog(const std::string& path) : file_(path) {
+CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& extra_columns)
+    : file_(path), extra_(!extra_columns.empty()) {
   std::string header;
   for (const char* name : kCsvColumns) {
     header += header.empty() ? "" : ",";
     header += name;
   }
+  for (const std::string& name : extra_columns) {
+    header += "," + name;
+  }
   file_.stream() << header << '\n';
 }
 
-void CsvLog::write(const TickSample& s) {
+void CsvLog::write(const TickSample& s, const std::string& extra_values) {
   line_.clear();
   const auto num = [this](double v) {
     appendNumber(line_, v);
@@ -81,6 +85,10 @@ void CsvLog::write(const TickSample& s) {
       line_ += ',';
       appendNumber(line_, v);
     }
+  }
+  if (extra_) {
+    line_ += ',';
+    line_ += extra_values;
   }
   line_ += '\n';
   file_.stream() << line_;

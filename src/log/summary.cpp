@@ -78,6 +78,51 @@ std::string toJson(const Summary& s) {
     records.push_back(r);
   }
   j["waypoints"] = records;
+  if (s.firmware) {
+    const FirmwareSummary& f = *s.firmware;
+    nlohmann::ordered_json fw;
+    fw["image"] = f.image;
+    fw["name"] = f.name;
+    fw["machine"] = f.machine;
+    fw["cpu"] = f.cpu;
+    fw["link"] = f.link;
+    fw["scalar"] = f.scalar;
+    fw["boot_count"] = f.boot_count;
+    fw["ticks"] = f.ticks;
+    fw["commands_applied"] = f.commands_applied;
+    fw["held_ticks"] = f.held_ticks;
+    fw["instructions_mean"] = jsonNumber(f.instructions_mean);
+    fw["instructions_max"] = f.instructions_max;
+    fw["instructions_min"] = f.instructions_min;
+    fw["instruction_resolution"] = f.instruction_resolution;
+    fw["budget_instructions"] = jsonNumber(f.budget_instructions);
+    fw["over_budget_ticks"] = f.over_budget_ticks;
+    fw["command_ulps_max"] = f.command_ulps_max;
+    fw["command_rpm_ulps_max"] = f.command_rpm_ulps_max;
+    fw["command_max_diff_rudder_rad"] = jsonNumber(f.command_max_diff_rudder_rad);
+    fw["command_max_diff_stern_plane_rad"] = jsonNumber(f.command_max_diff_stern_plane_rad);
+    fw["command_max_diff_rpm"] = jsonNumber(f.command_max_diff_rpm);
+    fw["dropped"] = f.dropped;
+    fw["late"] = f.late;
+    fw["corrupted"] = f.corrupted;
+    fw["stuck_ticks"] = f.stuck_ticks;
+    fw["resets"] = f.resets;
+    fw["crc_errors"] = f.crc_errors;
+    fw["header_errors"] = f.header_errors;
+    fw["late_samples"] = f.late_samples;
+    fw["skipped_bytes"] = f.skipped_bytes;
+    fw["events_total"] = f.events_total;
+    nlohmann::ordered_json events = nlohmann::ordered_json::array();
+    for (const FirmwareEvent& e : f.events) {
+      nlohmann::ordered_json ev;
+      ev["t_s"] = jsonNumber(e.t_s);
+      ev["tick"] = e.tick;
+      ev["event"] = e.event;
+      events.push_back(ev);
+    }
+    fw["events"] = events;
+    j["firmware"] = fw;
+  }
   j["exit_code"] = s.exit_code;
   return jsonText(j);
 }
@@ -108,6 +153,20 @@ std::string toText(const Summary& s) {
            std::to_string(s.nav_non_finite_ticks) + " non-finite (held), " + std::to_string(s.nav_stale_ticks) +
            " stale, " + std::to_string(s.nav_jump_ticks) + " jump, " + std::to_string(s.nav_jumps_accepted) +
            " jumps accepted, " + std::to_string(s.nav_dead_reckoned_ticks) + " dead-reckoned\n";
+  }
+  if (s.firmware) {
+    const FirmwareSummary& f = *s.firmware;
+    out += "firmware        " + printable(f.name) + " on " + printable(f.machine) + " over " + f.link + ": " +
+           std::to_string(f.ticks) + " ticks, instructions mean " + fixed(f.instructions_mean, 0) + ", max " +
+           std::to_string(f.instructions_max) + " (budget " + fixed(f.budget_instructions, 0) + ", " +
+           std::to_string(f.over_budget_ticks) + " over); commands within " + std::to_string(f.command_ulps_max) +
+           " ULP of the host's\n";
+    if (f.events_total > 0) {
+      out += "link events     " + std::to_string(f.events_total) + ": " + std::to_string(f.dropped) + " dropped, " +
+             std::to_string(f.late) + " late, " + std::to_string(f.corrupted) + " corrupted, " +
+             std::to_string(f.stuck_ticks) + " stuck ticks, " + std::to_string(f.resets) + " resets, " +
+             std::to_string(f.held_ticks) + " held ticks\n";
+    }
   }
   return out;
 }

@@ -34,6 +34,7 @@ const char* toString(MissionStatus s) noexcept {
     case MissionStatus::kSurfaced: return "surfaced";
     case MissionStatus::kGrounded: return "grounded";
     case MissionStatus::kInterrupted: return "interrupted";
+    case MissionStatus::kLinkLost: return "link_lost";
   }
   return "unknown";
 }
@@ -219,6 +220,22 @@ MissionStatus plantFailure(PlantStatus p) {
   }
 }
 
+/// The host's own tick: the scenario's core Mission, set up by setUpMission.
+class HostMissionSource final : public TickSource {
+ public:
+  void start(const Scenario& s, const SimPath& path) override {
+    if (const auto refused = setUpMission(s, path, *mission_)) {
+      throw std::invalid_argument(refused->key + ": " + refused->what);
+    }
+  }
+  MissionOutput<double> update(const NavState<double>& nav, double /*t_s*/, double dt_s) override {
+    return mission_->update(nav, dt_s);
+  }
+
+ private:
+  std::unique_ptr<SimMission> mission_{std::make_unique<SimMission>()};  ///< large: on the heap
+};
+
 /// Integrate the plant over one control period in equal sub-steps of at most kMaxPlantStep_s,
 /// the command and the current held over the period.
 PlantStatus stepPlant(VehiclePlant& plant, const ActuatorCommand& cmd, const Current& c, double dt_s) {
@@ -275,10 +292,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   CurrentModelParams cp = s.current;
   cp.seed = s.sim.seed;
   CurrentModel current(cp);
-  const auto mission = std::make_unique<SimMission>();  // large: on the heap
-  if (const auto refused = setUpMission(s, path, *mission)) {
-    throw std::invalid_argument(refused->key + ": " + refused->what);
-  }
+  HostMissionSource host_source;
+  TickSource& source = options.tick_source != nullptr ? *options.tick_source : host_source;
+  source.start(s, path);
   NavFaultInjector nav_source(s.navigation, s.sim.seed);
 
   const double dt = s.sim.dt_s;
@@ -301,7 +317,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     // Navigation: truth -> noise and faults -> the core's tick (health check, path source,
     // controllers) -> commands.
     const NavState<double> nav_sample = nav_source.sample(t, navOf(plant.eta(), plant.nu()));
-    const MissionOutput<double> out = mission->update(nav_sample, dt);
+    const MissionOutput<double> out = source.update(nav_sample, t, dt);
     const NavCheck<double>& nav = out.navigation;
     countNav(sum, nav, nav_source.faultActive(t));
     const ActuatorCommand cmd = plantCommand(out.command);
@@ -337,12 +353,14 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       status = MissionStatus::kDivergence;
     } else if (options.stop != nullptr && *options.stop != 0) {
       status = MissionStatus::kInterrupted;
+    } else if (source.lost()) {
+      status = MissionStatus::kLinkLost;
     } else if (k >= max_steps) {
       status = MissionStatus::kTimeLimit;
     } else {
       last = false;
     }
-    if (last || k % steps_per_log == 0) {
+    if (last || k % steps_per_log == 0 || source.logTick()) {
       observer.onSample(sampleOf(t, plant, nav_sample, out));
     }
     if (last) {

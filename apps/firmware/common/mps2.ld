@@ -66,6 +66,14 @@ SECTIONS
     __bss_end__ = .;
   } > RAM
 
+  /* Kept across a reset: the start-up code neither loads nor clears it (a boot counter). */
+  .noinit (NOLOAD) :
+  {
+    . = ALIGN(4);
+    *(.noinit .noinit.*)
+    . = ALIGN(4);
+  } > RAM
+
   /* Heap for the semihosting test image only (newlib's stdio); the firmware image has no
    * allocator and its symbol check proves it. */
   . = ALIGN(8);

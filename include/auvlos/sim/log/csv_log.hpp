@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "auvlos/sim/log/atomic_file.hpp"
 #include "auvlos/sim/log/sample.hpp"
@@ -40,9 +41,11 @@ void appendExactNumber(std::string& out, double value);
 
 class CsvLog {
  public:
-  /// Start a temporary beside `path` (AtomicFile) and write the header.
-  explicit CsvLog(const std::string& path);
-  void write(const TickSample& s);
+  /// Start a temporary beside `path` (AtomicFile) and write the header: kCsvColumns, then
+  /// `extra_columns` (a firmware-in-the-loop run's, docs/firmware-in-the-loop.md).
+  explicit CsvLog(const std::string& path, const std::vector<std::string>& extra_columns = {});
+  /// One row; `extra_values` are the extra columns' values, comma-separated.
+  void write(const TickSample& s, const std::string& extra_values = {});
   /// Complete the log: rename it over `path`.
   void commit() { file_.commit(); }
   /// Drop the partial log (also what the destructor does without `commit()`).
@@ -53,7 +56,8 @@ class CsvLog {
 
  private:
   AtomicFile file_;
-  std::string line_;  ///< reused row buffer
+  bool extra_{false};  ///< extra columns follow kCsvColumns
+  std::string line_;   ///< reused row buffer
 };
 
 }  // namespace auvlos::sim

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,53 @@ struct WaypointRecord {
   bool reached{false};          ///< closest_m <= acceptance radius
 };
 
+/// One event on the firmware-in-the-loop link (an injected fault, a held tick, a reset).
+struct FirmwareEvent {
+  double t_s{0.0};    ///< simulated time [s]
+  long tick{0};       ///< control tick
+  std::string event;  ///< dropped, late, corrupted, stuck, reset, held, unexpected_reset
+};
+
+/// Most link events a summary lists (the count goes on).
+inline constexpr std::size_t kMaxFirmwareEvents = 1000;
+
+/// What a firmware-in-the-loop run (`auvsim --firmware`) adds: the object "firmware" of
+/// summary.json (docs/firmware-in-the-loop.md, "Summary").
+struct FirmwareSummary {
+  std::string image;                     ///< the ELF file flown
+  std::string name;                      ///< the image's name (its HELLO)
+  std::string machine;                   ///< QEMU machine
+  std::string cpu;                       ///< QEMU CPU
+  std::string link;                      ///< ethernet or uart
+  std::string scalar;                    ///< float or double: what the image computes in
+  long boot_count{0};                    ///< the image's boots since QEMU started (its last HELLO)
+  long ticks{0};                         ///< ticks the image ran (a COMMAND came back)
+  long commands_applied{0};              ///< of them, commands the plant flew
+  long held_ticks{0};                    ///< ticks the plant flew the previous command instead
+  double instructions_mean{std::nan("")};  ///< instructions per tick of the image, mean
+  long instructions_max{0};              ///< ... largest
+  long instructions_min{0};              ///< ... smallest
+  long instruction_resolution{0};        ///< instructions per count of the image's cost counter
+  double budget_instructions{0.0};       ///< a tick over this is counted in over_budget_ticks
+  long over_budget_ticks{0};
+  long command_ulps_max{0};              ///< largest distance of a command from the host core's on the same samples [ULP of the image's scalar]
+  long command_rpm_ulps_max{0};          ///< ... of the propeller command alone
+  double command_max_diff_rudder_rad{0.0};       ///< largest |rudder - host's| [rad]
+  double command_max_diff_stern_plane_rad{0.0};  ///< largest |stern plane - host's| [rad]
+  double command_max_diff_rpm{0.0};              ///< largest |propeller - host's| [rpm]
+  long dropped{0};                       ///< injected faults: NAV frames dropped
+  long late{0};                          ///< ... NAV frames delivered after their tick
+  long corrupted{0};                     ///< ... NAV frames with a corrupted byte
+  long stuck_ticks{0};                   ///< ... ticks the bus carried nothing
+  long resets{0};                        ///< ... watchdog resets (and unexpected ones)
+  long crc_errors{0};                    ///< the image's counts (over its boots): frames refused by the CRC
+  long header_errors{0};                 ///< ... by their type or length
+  long late_samples{0};                  ///< ... NAV frames that came after their tick
+  long skipped_bytes{0};                 ///< ... bytes skipped to resynchronise
+  long events_total{0};                  ///< link events, all of them
+  std::vector<FirmwareEvent> events;     ///< the first kMaxFirmwareEvents
+};
+
 struct Summary {
   std::string scenario;                 ///< scenario name
   std::string vehicle;                  ///< the vehicle model flown (`vehicle.model`: remus100, torpedo)
@@ -79,6 +127,7 @@ struct Summary {
   double propeller_saturated_s{0.0};    ///< time the speed loop's propeller command was at the rpm limit [s]
   int exit_code{0};                     ///< 0 completed, 1 failed
   std::vector<WaypointRecord> waypoints;  ///< one record per waypoint left behind, in order
+  std::optional<FirmwareSummary> firmware;  ///< a firmware-in-the-loop run's own figures
 };
 
 /// The summary as a JSON object (RFC 8259; one key per line in the documented order, numbers

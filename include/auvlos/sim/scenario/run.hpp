@@ -19,6 +19,7 @@
 #include "auvlos/sim/log/summary.hpp"
 #include "auvlos/sim/scenario/mission_setup.hpp"
 #include "auvlos/sim/scenario/scenario.hpp"
+#include "auvlos/sim/scenario/tick_source.hpp"
 
 namespace auvlos::sim {
 
@@ -48,6 +49,7 @@ enum class MissionStatus : std::uint8_t {
   kSurfaced,          ///< the hull broke the surface z = 0 for kSurfacedTime_s (at the surface)
   kGrounded,          ///< the vehicle reached the seabed (environment.seabed_depth_m)
   kInterrupted,       ///< stopped from outside (RunOptions::stop)
+  kLinkLost,          ///< the tick source stopped answering (a firmware image under QEMU: TickSource::lost)
 };
 
 const char* toString(MissionStatus s) noexcept;
@@ -78,6 +80,8 @@ class Observer {
 
 struct RunOptions {
   const volatile std::sig_atomic_t* stop{nullptr};  ///< non-zero: stop with kInterrupted
+  /// Where the ticks come from; nullptr: the host's own core Mission, set up by setUpMission.
+  TickSource* tick_source{nullptr};
 };
 
 /// Fly the scenario to its end.
