@@ -15,6 +15,9 @@ and is made here from measured values, never typed in:
                                arm-none-eabi-size, -fstack-usage frames, painted stack and
                                instructions per tick under QEMU -icount). Deterministic:
                                the same sources and toolchain give the same numbers.
+  firmware-closed-loop         instructions per tick in the closed loop (three_wp flown
+                               through the firmware-in-the-loop images, check_fil.py) next to
+                               the open-loop table's; deterministic as well (-icount).
   campaign-time                with --campaign: CPU time of 1000 runs of three_wp
                                (build/release/apps/campaign/auvcampaign), measured now.
                                Not deterministic: never checked.
@@ -111,6 +114,27 @@ def firmware_summary(fw):
     ])
 
 
+def firmware_closed_loop(fw):
+    m4, m7 = fw["m4"], fw["m7"]
+    c = ceilings()
+
+    def row(what, mean, worst):
+        return (f"| {what} | {m4[mean]} / {m4[worst]} | {m7[mean]} / {m7[worst]} | "
+                f"{c['m4'][mean]} / {c['m4'][worst]} | {c['m7'][mean]} / {c['m7'][worst]} |")
+    return "\n".join([
+        "| instructions per tick (`Mission::update`, libm included), mean / worst | M4F float | M7 double | "
+        "ceilings M4 | ceilings M7 |",
+        "|---|---|---|---|---|",
+        row("open loop: the 26 rows of the comparison table, each from the same state (`fw_table_*`)",
+            "tick_instructions_mean", "tick_instructions_max"),
+        row("closed loop: `three_wp` flown through `fw_fil_*` (`auvsim --firmware`) at 50 Hz, "
+            "each measured once to one count of the 25 MHz clock (40 instructions)",
+            "fil_tick_instructions_mean", "fil_tick_instructions_max"),
+        row("closed loop through the C API image `fw_fil_c_*` (every feature, heading law and vertical mode "
+            "selected at run time)", "fil_c_tick_instructions_mean", "fil_c_tick_instructions_max"),
+    ])
+
+
 def campaign_time(build_root):
     exe = os.path.join(build_root, "release", "apps", "campaign", "auvcampaign")
     if not os.path.exists(exe):
@@ -131,10 +155,11 @@ def campaign_time(build_root):
 
 FILES = {  # table name -> the files holding it
     "firmware": ["apps/firmware/README.md"],
+    "firmware-closed-loop": ["apps/firmware/README.md", "docs/firmware-in-the-loop.md"],
     "firmware-summary": ["README.md"],
     "campaign-time": ["docs/campaigns.md"],
 }
-DETERMINISTIC = ("firmware", "firmware-summary")
+DETERMINISTIC = ("firmware", "firmware-summary", "firmware-closed-loop")
 
 
 def replace_block(text, name, table):
@@ -156,6 +181,7 @@ def main(argv):
     if set(fw) == set(TARGETS):
         tables["firmware"] = firmware_table(fw)
         tables["firmware-summary"] = firmware_summary(fw)
+        tables["firmware-closed-loop"] = firmware_closed_loop(fw)
     else:
         print(f"figures.py: no figures of {', '.join(t for t in TARGETS if t not in fw)} "
               f"(cmake --preset fw-m4 && cmake --build build/fw-m4 && ctest --test-dir build/fw-m4 -R figures)",

@@ -158,7 +158,9 @@ enable_testing()
 set(fw_qemu_args -DQEMU=${AUVLOS_FW_QEMU} -DMACHINE=${AUVLOS_FW_QEMU_MACHINE}
                  -DCPU=${AUVLOS_FW_QEMU_CPU})
 set(fw_table_out ${CMAKE_CURRENT_BINARY_DIR}/table_${fw}.txt)
-set(fw_fil_figures ${CMAKE_CURRENT_BINARY_DIR}/fil_figures_${fw}.txt)  # the closed loop's (check_fil.py)
+# The closed loop's figures (check_fil.py): through the C++ image and through the C API image.
+set(fw_fil_figures ${CMAKE_CURRENT_BINARY_DIR}/fil_figures_${fw}.txt)
+set(fw_fil_c_figures ${CMAKE_CURRENT_BINARY_DIR}/fil_c_figures_${fw}.txt)
 set(p "fw_${fw}: ")
 
 foreach(image fw_example_${fw} fw_example_c_${fw} fw_table_${fw} fw_fil_${fw} fw_fil_c_${fw})
@@ -200,7 +202,7 @@ add_test(NAME "${p}figures stay within the committed ceilings"
          COMMAND ${CMAKE_COMMAND} -DTARGET=${fw} -DFIGURES=${fw_table_out}
                  -DSIZE=${AUVLOS_FW_SIZE} -DCORE_OBJECT=$<TARGET_OBJECTS:fw_core_full_${fw}>
                  -DMIN_CORE_OBJECT=$<TARGET_OBJECTS:fw_core_${fw}>
-                 -DFIL_FIGURES=${fw_fil_figures}
+                 -DFIL_FIGURES=${fw_fil_figures},${fw_fil_c_figures}
                  -DCEILINGS=${fw_dir}/ceilings.cmake
                  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/figures_${fw}.txt
                  -P ${fw_dir}/cmake/check_figures.cmake)
@@ -232,7 +234,9 @@ set_tests_properties("${p}three_wp flown through the firmware-in-the-loop image 
 set_tests_properties("${p}figures stay within the committed ceilings" PROPERTIES FIXTURES_REQUIRED
                      "fw_table_${fw};fw_fil_${fw}")
 auvlos_fw_fil_test("three_wp flown through the C API firmware-in-the-loop image completes like the host run"
-                   ${fil_case} fw_fil_c_${fw})
+                   ${fil_case} fw_fil_c_${fw} --figures ${fw_fil_c_figures} --figure-prefix fil_c)
+set_tests_properties("${p}three_wp flown through the C API firmware-in-the-loop image completes like the host run"
+                     PROPERTIES FIXTURES_SETUP fw_fil_${fw})
 if(AUVLOS_FW_SCALAR STREQUAL "float")
   # The link's faults, the UART, the budget and the failure paths: once, on the M4F image.
   auvlos_fw_fil_test("a dropped NAV frame: one dead-reckoned tick, the mission completes" fault-drop fw_fil_${fw})

@@ -63,6 +63,9 @@ set(AUVLOS_FW_CEILING_m4_tick_instructions_mean 1470)
 # Closed loop: three_wp flown through fw_fil_m4 (auvsim --firmware), measured 1478 / 1720.
 set(AUVLOS_FW_CEILING_m4_fil_tick_instructions_mean 1540)
 set(AUVLOS_FW_CEILING_m4_fil_tick_instructions_max 1790)
+# ... through fw_fil_c_m4 (the C API: every feature, selected at run time), measured 1713 / 1960.
+set(AUVLOS_FW_CEILING_m4_fil_c_tick_instructions_mean 1785)
+set(AUVLOS_FW_CEILING_m4_fil_c_tick_instructions_max 2040)
 
 # Cortex-M7, double core
 set(AUVLOS_FW_CEILING_m7_min_core_text_bytes 17005)
@@ -79,3 +82,6 @@ set(AUVLOS_FW_CEILING_m7_tick_instructions_mean 1540)
 # Closed loop: three_wp flown through fw_fil_m7, measured 1682 / 2120.
 set(AUVLOS_FW_CEILING_m7_fil_tick_instructions_mean 1750)
 set(AUVLOS_FW_CEILING_m7_fil_tick_instructions_max 2205)
+# ... through fw_fil_c_m7, measured 2281 / 2720.
+set(AUVLOS_FW_CEILING_m7_fil_c_tick_instructions_mean 2375)
+set(AUVLOS_FW_CEILING_m7_fil_c_tick_instructions_max 2830)

@@ -1,6 +1,6 @@
 /// @file
 /// ELF32 section table and ARM build attributes, read with every offset bounds-checked.
-#include "elf_target.hpp"
+#include "auvlos/sim/fil/elf_target.hpp"
 
 #include <stdexcept>
 

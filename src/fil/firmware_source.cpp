@@ -4,6 +4,7 @@
 #include "auvlos/sim/fil/firmware_source.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -20,9 +21,9 @@
 #include "auvlos/link/link.h"
 #include "auvlos/link/mission_link.hpp"
 #include "auvlos/sim/log/csv_log.hpp"
-#include "elf_target.hpp"
+#include "auvlos/sim/fil/elf_target.hpp"
 #include "link_channel.hpp"
-#include "qemu_process.hpp"
+#include "auvlos/sim/fil/qemu_process.hpp"
 
 namespace auvlos::sim::fil {
 
@@ -43,7 +44,7 @@ namespace {
 
 /// A finite number that is the whole of `text`, or false.
 bool parseNumber(const std::string& text, double& out) {
-  if (text.empty() || text.size() > 64) {
+  if (text.empty() || text.size() > 64 || std::isspace(static_cast<unsigned char>(text.front())) != 0) {
     return false;
   }
   char* end = nullptr;

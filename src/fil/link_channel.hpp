@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "auvlos/link/link.h"
-#include "qemu_process.hpp"
+#include "auvlos/sim/fil/qemu_process.hpp"
 
 namespace auvlos::sim::fil {
 

@@ -1,6 +1,6 @@
 /// @file
 /// fork + execv of qemu-system-arm with PR_SET_PDEATHSIG; see qemu_process.hpp.
-#include "qemu_process.hpp"
+#include "auvlos/sim/fil/qemu_process.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -3,7 +3,7 @@
 #
 #   cmake -DTARGET=m4 -DFIGURES=table_m4.txt -DSIZE=arm-none-eabi-size -DCORE_OBJECT=gnc_core_full.o
 #         -DMIN_CORE_OBJECT=gnc_core.o -DCEILINGS=ceilings.cmake [-DOUTPUT=figures_m4.txt]
-#         [-DFIL_FIGURES=fil_figures_m4.txt]
+#         [-DFIL_FIGURES=fil_figures_m4.txt,fil_c_figures_m4.txt]
 #         -P check_figures.cmake
 #
 # Figures:
@@ -16,7 +16,8 @@
 #  tick_stack_painted_bytes       deepest stack of one tick under QEMU, libm included
 #  tick_instructions_max/_mean    instructions per tick under QEMU -icount shift=0
 #  fil_tick_instructions_max/_mean  the same in the closed loop: three_wp flown through the
-#                                 firmware-in-the-loop image (-DFIL_FIGURES=..., check_fil.py)
+#                                 firmware-in-the-loop image; fil_c_*: the C API image
+#                                 (-DFIL_FIGURES=<files, comma-separated>, written by check_fil.py)
 cmake_policy(VERSION 3.16)
 foreach(v TARGET FIGURES SIZE CORE_OBJECT MIN_CORE_OBJECT CEILINGS)
   if(NOT ${v})
@@ -76,13 +77,14 @@ endif()
 
 # Figures printed by the test image under QEMU, and those of the closed loop.
 file(STRINGS ${FIGURES} figure_lines REGEX "^figure ")
-if(FIL_FIGURES)
-  if(NOT EXISTS ${FIL_FIGURES})
-    message(FATAL_ERROR "no closed-loop figures ${FIL_FIGURES} (the firmware-in-the-loop three_wp test writes them)")
+string(REPLACE "," ";" fil_files "${FIL_FIGURES}")
+foreach(fil_file IN LISTS fil_files)
+  if(NOT EXISTS ${fil_file})
+    message(FATAL_ERROR "no closed-loop figures ${fil_file} (the firmware-in-the-loop three_wp tests write them)")
   endif()
-  file(STRINGS ${FIL_FIGURES} fil_lines REGEX "^figure ")
+  file(STRINGS ${fil_file} fil_lines REGEX "^figure ")
   list(APPEND figure_lines ${fil_lines})
-endif()
+endforeach()
 foreach(line IN LISTS figure_lines)
   if(line MATCHES "^figure ([a-z_]+) ([0-9]+)$")
     add_figure(${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
@@ -111,7 +113,8 @@ string(APPEND report "  largest static frame: ${max_frame_fn}\n")
 set(required_figures tick_instructions_max tick_stack_painted_bytes core_text_bytes min_core_text_bytes
                      stack_static_tick_frame_bytes)
 if(FIL_FIGURES)
-  list(APPEND required_figures fil_tick_instructions_max fil_tick_instructions_mean)
+  list(APPEND required_figures fil_tick_instructions_max fil_tick_instructions_mean fil_c_tick_instructions_max
+       fil_c_tick_instructions_mean)
 endif()
 foreach(required IN LISTS required_figures)
   if(NOT DEFINED figure_${required})

@@ -86,8 +86,8 @@ def cost_measured(f):
 def write_figures(args, f):
     if args.figures:
         with open(args.figures, "w", encoding="utf-8") as out:
-            out.write(f"figure fil_tick_instructions_mean {round(f['instructions_mean'])}\n")
-            out.write(f"figure fil_tick_instructions_max {f['instructions_max']}\n")
+            out.write(f"figure {args.figure_prefix}_tick_instructions_mean {round(f['instructions_mean'])}\n")
+            out.write(f"figure {args.figure_prefix}_tick_instructions_max {f['instructions_max']}\n")
 
 
 # --- cases ---------------------------------------------------------------------------------
@@ -318,7 +318,8 @@ def main():
     ap.add_argument("--scenario", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--other-image", default="")
-    ap.add_argument("--figures", default="")
+    ap.add_argument("--figures", default="", help="write the run's instruction figures here")
+    ap.add_argument("--figure-prefix", default="fil", help="name prefix of those figures")
     args = ap.parse_args()
     shutil.rmtree(args.out, ignore_errors=True)  # nothing of an earlier run may count
     os.makedirs(args.out)
