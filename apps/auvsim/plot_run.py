@@ -35,7 +35,8 @@ HELP_EPILOG = """inputs:
                     Without one the figures are drawn without the path (a note says so).
 
 figures (in --out): plan.png, depth.png, track_errors.png, attitude.png, actuators.png,
-lyapunov.png, overview.png.
+lyapunov.png, overview.png; and firmware.png for a firmware-in-the-loop run (a log with
+the column fw_instructions: auvsim --firmware).
 
 exit codes: 0 written; 2 missing or garbled input; 3 matplotlib/numpy missing
 (install python3-matplotlib python3-numpy: cmake/deps.sh plots)."""
@@ -46,6 +47,8 @@ REQUIRED_COLUMNS = (
     "y_e_m", "z_e_m", "V_e_m2")
 # Each tail fin's state and command (logs before the per-fin columns lack them).
 FIN_COLUMNS = tuple(f"delta_{k}_rad" for k in range(1, 5)) + tuple(f"delta_{k}_cmd_rad" for k in range(1, 5))
+# The firmware-in-the-loop columns (auvsim --firmware; docs/firmware-in-the-loop.md): firmware.png.
+FIRMWARE_COLUMNS = ("fw_instructions", "fw_over_budget", "link_event")
 DEFAULT_RUDDER_LIMIT_DEG = 15.0  # REMUS 100 model default (vehicle.rudder_limit_deg)
 DEFAULT_STERN_LIMIT_DEG = 15.0   # REMUS 100 model default (vehicle.stern_plane_limit_deg)
 DEFAULT_RPM_LIMIT = 1525.0       # REMUS 100 model default (vehicle.rpm_limit)
@@ -101,7 +104,12 @@ def read_log(path):
                 raise InputError(f"{path}: not an auvsim log, missing column(s) {', '.join(missing)}")
             columns = REQUIRED_COLUMNS + tuple(c for c in FIN_COLUMNS if all(f in header for f in FIN_COLUMNS))
             idx = [header.index(c) for c in columns]
+            # A firmware-in-the-loop log: the image's cost (empty when it did not run the tick)
+            # and the link's events.
+            fw = all(c in header for c in FIRMWARE_COLUMNS)
+            fw_idx = [header.index(c) for c in FIRMWARE_COLUMNS] if fw else []
             rows = []
+            fw_rows = []
             for row in reader:
                 if not row:
                     continue
@@ -109,6 +117,9 @@ def read_log(path):
                     raise InputError(f"{path}:{reader.line_num}: {len(row)} fields, the header has {len(header)}")
                 try:
                     rows.append([float(row[i]) for i in idx])
+                    if fw:
+                        fw_rows.append((float(row[fw_idx[0]]) if row[fw_idx[0]] else math.nan,
+                                        float(row[fw_idx[1]]), row[fw_idx[2]]))
                 except ValueError:
                     raise InputError(f"{path}:{reader.line_num}: not a number in a numeric column") from None
     except OSError as exc:
@@ -122,6 +133,10 @@ def read_log(path):
     if not np.all(np.diff(log["t_s"]) > 0):
         raise InputError(f"{path}: t_s is not increasing")
     log["segment"] = log["segment"].astype(int)
+    if fw_rows:
+        log["fw_instructions"] = np.array([r[0] for r in fw_rows])
+        log["fw_over_budget"] = np.array([r[1] for r in fw_rows])
+        log["link_event"] = [r[2] for r in fw_rows]
     return log
 
 
@@ -517,6 +532,37 @@ def fig_lyapunov(log, summary, switches, out_dir):
     return save(fig, out_dir, "lyapunov.png")
 
 
+def fig_firmware(log, summary, switches, out_dir):
+    """The image's instructions per logged tick, its budget, and the link's events."""
+    fw = summary.get("firmware") or {}
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    t = log["t_s"]
+    cost = log["fw_instructions"]
+    ran = np.isfinite(cost)
+    ax.plot(t[ran], cost[ran], ".", ms=2, color="tab:blue", label="instructions of the tick (logged ticks)")
+    over = ran & (log["fw_over_budget"] > 0)
+    if np.any(over):
+        ax.plot(t[over], cost[over], "x", color="tab:red", label="over the budget")
+    budget = fw.get("budget_instructions")
+    top = np.nanmax(cost) if np.any(ran) else 1.0
+    if isinstance(budget, (int, float)) and budget <= 2 * top:
+        ax.axhline(budget, color="tab:red", lw=1, ls="--", label=f"budget {budget:.0f}")
+    elif isinstance(budget, (int, float)):
+        ax.plot([], [], " ", label=f"budget {budget:.0f} (off the scale)")
+    events = [(ti, e) for ti, e in zip(t, log["link_event"]) if e]
+    for k, (ti, e) in enumerate(events[:40]):
+        ax.axvline(ti, color="tab:orange", lw=0.8, alpha=0.6, label="link event" if k == 0 else None)
+    mark_switches(ax, switches, label=False)
+    ax.set_ylim(0, 1.15 * top)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("instructions per tick")
+    name = fw.get("name", "")
+    ax.set_title(run_title(summary, f"Firmware in the loop: {name} on {fw.get('machine', '?')}"), loc="left")
+    ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
+    fig.tight_layout()
+    return save(fig, out_dir, "firmware.png")
+
+
 def fig_overview(log, sc, summary, switches, out_dir):
     fig = plt.figure(figsize=(15, 9))
     grid = fig.add_gridspec(3, 2, width_ratios=(1, 1.3))
@@ -579,6 +625,8 @@ def main(argv):
                    fig_errors(log, summary, switches, out_dir), fig_attitude(log, summary, switches, out_dir),
                    fig_actuators(log, sc, summary, switches, out_dir), fig_lyapunov(log, summary, switches, out_dir),
                    fig_overview(log, sc, summary, switches, out_dir)]
+        if "fw_instructions" in log:
+            written.append(fig_firmware(log, summary, switches, out_dir))
     except InputError as exc:
         print(f"plot_run.py: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -70,14 +70,15 @@ int clampTag(std::uint64_t v) { return v > 0xFFFFu ? 0xFFFF : static_cast<int>(v
 void readFileAttributes(const Reader& r, std::uint64_t at, std::uint64_t end, ImageAttributes& a) {
   while (at < end) {
     const std::uint64_t tag = uleb(r, at, end);
-    if (tag == 4 || tag == 5 || tag == 67) {  // Tag_CPU_raw_name, Tag_CPU_name, Tag_conformance
-      skipString(r, at, end);
-    } else if (tag == 32) {  // Tag_compatibility: a flag, then a vendor name
+    // Strings: Tag_CPU_raw_name, Tag_CPU_name, Tag_also_compatible_with, Tag_conformance and
+    // the odd tags above 32; Tag_compatibility is a number, then a string; the rest numbers.
+    const bool text = tag == 4 || tag == 5 || tag == 65 || tag == 67 || (tag > 32 && tag % 2 == 1);
+    if (tag == 32) {
       (void)uleb(r, at, end);
       skipString(r, at, end);
-    } else if (tag == 65) {  // Tag_also_compatible_with: a string
+    } else if (text) {
       skipString(r, at, end);
-    } else if (tag < 32 || tag % 2 == 0) {  // numbers (tags above 32: even ones)
+    } else {
       const std::uint64_t v = uleb(r, at, end);
       if (tag == 6) {
         a.cpu_arch = clampTag(v);
@@ -88,8 +89,6 @@ void readFileAttributes(const Reader& r, std::uint64_t at, std::uint64_t end, Im
       } else if (tag == 27) {
         a.hard_fp_use = clampTag(v);
       }
-    } else {  // odd tags above 32: strings
-      skipString(r, at, end);
     }
   }
 }

@@ -86,7 +86,7 @@ LinkFault parseLinkFault(const std::string& text) {
         f.duration_s > 1e6) {
       throw bad("a stuck link needs its duration D_S > 0 (at most 1e6)");
     }
-    when = when.substr(0, plus);
+    when.resize(plus);
   } else if (plus != std::string::npos) {
     throw bad("only a stuck link has a duration");
   }

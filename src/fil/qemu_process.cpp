@@ -70,7 +70,7 @@ std::string findProgram(const std::string& name) {
     const std::size_t colon = dirs.find(':', at);
     const std::string dir = dirs.substr(at, colon == std::string::npos ? std::string::npos : colon - at);
     if (!dir.empty() && dir[0] == '/') {  // relative PATH entries are not searched
-      const std::string p = dir + "/" + name;
+      std::string p = dir + "/" + name;
       if (executable(p)) {
         return p;
       }

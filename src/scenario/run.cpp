@@ -293,7 +293,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   cp.seed = s.sim.seed;
   CurrentModel current(cp);
   HostMissionSource host_source;
-  TickSource& source = options.tick_source != nullptr ? *options.tick_source : host_source;
+  TickSource& source = options.tick_source != nullptr ? *options.tick_source : static_cast<TickSource&>(host_source);
   source.start(s, path);
   NavFaultInjector nav_source(s.navigation, s.sim.seed);
 

@@ -2,7 +2,8 @@
 """Checks of the figure scripts, run by ctest (tests/plots/CMakeLists.txt).
 
   check_plots.py fields SOURCE_DIR AUVFIELDS   field grids against hand-worked facts, 4 PNGs
-  check_plots.py run SOURCE_DIR                plot_run.py on a synthetic log, 7 PNGs
+  check_plots.py run SOURCE_DIR                plot_run.py on a synthetic log, 7 PNGs (8 with the
+                                               firmware-in-the-loop columns)
   check_plots.py bad SOURCE_DIR AUVFIELDS      garbled inputs: exit code 2, one clear message
   check_plots.py flown SOURCE_DIR AUVSIM        the figures of real runs draw the path flown: a
                                                scenario outside the tree, a --set override, a
@@ -245,6 +246,28 @@ def check_run(src):
         check("note" not in r.stderr, f"unexpected note with scenario.json present: {r.stderr.strip()}")
         for name in RUN_PNGS:
             check_png(os.path.join(d, name))
+        check(not os.path.exists(os.path.join(d, "firmware.png")), "firmware.png drawn for a host run")
+        # A firmware-in-the-loop log: its five columns after the host's, an event, a tick the
+        # image did not run (empty cost), and the summary's firmware object.
+        fw_dir = os.path.join(d, "firmware")
+        os.makedirs(fw_dir)
+        with open(os.path.join(d, "log.csv"), encoding="utf-8") as f:
+            lines = f.read().splitlines()
+        out_lines = [lines[0] + ",fw_instructions,fw_over_budget,fw_command_ulps,fw_nav_age_ticks,link_event"]
+        for k, line in enumerate(lines[1:]):
+            event, cost = ("dropped", "1480") if k == 10 else (("reset", "") if k == 20 else ("", "1440"))
+            out_lines.append(line + f",{cost},{1 if k == 30 else 0},0,0,{event}")
+        with open(os.path.join(fw_dir, "log.csv"), "w", encoding="utf-8") as f:
+            f.write("\n".join(out_lines) + "\n")
+        with open(os.path.join(fw_dir, "summary.json"), "w", encoding="utf-8") as f:
+            json.dump({"scenario": "synthetic", "status": "completed",
+                       "firmware": {"name": "fil M4F float", "machine": "mps2-an386", "budget_instructions": 1460}}, f)
+        with open(os.path.join(fw_dir, "scenario.json"), "w", encoding="utf-8") as f:
+            json.dump({"auvlos_version": "test", "path_ned_m": WAYPOINTS, "scenario": {}}, f)
+        r = run([sys.executable, script, fw_dir])
+        check(r.returncode == 0, f"plot_run.py on a firmware log exit {r.returncode}: {r.stderr.strip()}")
+        for name in RUN_PNGS + ("firmware.png",):
+            check_png(os.path.join(fw_dir, name))
         # --help names the interface.
         r = run([sys.executable, script, "--help"])
         check(r.returncode == 0 and "--scenario" in r.stdout and "scenario.json" in r.stdout, "--help is incomplete")

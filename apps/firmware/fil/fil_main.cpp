@@ -94,7 +94,7 @@ void tick(const auvlos_link_nav_t* nav, std::uint32_t gap_ticks, auvlos_link_com
 }
 
 constexpr fil_mission_ops_t kOps{
-    sizeof(Scalar) == 4 ? "auvlos-fil M4F float" : "auvlos-fil M7 double",
+    sizeof(Scalar) == 4 ? "fil M4F float" : "fil M7 double",
     static_cast<std::uint8_t>(sizeof(Scalar)),
     static_cast<std::uint16_t>(auvlos::firmware::kMissionCapacity),
     setParam,

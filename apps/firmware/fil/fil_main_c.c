@@ -255,7 +255,7 @@ static void tick(const auvlos_link_nav_t* nav, uint32_t gap_ticks, auvlos_link_c
 }
 
 static const fil_mission_ops_t kOps = {
-    sizeof(auvlos_real_t) == 4 ? "auvlos-fil C API float" : "auvlos-fil C API double",
+    sizeof(auvlos_real_t) == 4 ? "fil C API float" : "fil C API double",
     (uint8_t)sizeof(auvlos_real_t),
     (uint16_t)AUVLOS_MAX_WAYPOINTS,
     set_param,

@@ -193,7 +193,7 @@ static inline size_t auvlos_link_encode(uint8_t* out, size_t capacity, uint8_t t
     return 0;
   }
   total = AUVLOS_LINK_HEADER_BYTES + payload_bytes + AUVLOS_LINK_CRC_BYTES;
-  if (out == NULL || capacity < total) {
+  if (!out || capacity < total) {
     return 0;
   }
   out[0] = (uint8_t)AUVLOS_LINK_MARKER_0;
@@ -684,7 +684,7 @@ static inline void auvlos_link_unpack_fault(const uint8_t* in, auvlos_link_fault
   X(87, SPEED_RPM_LIMIT, control.speed.rpm_limit, REAL, _)
 
 /** Parameter ids as constants: AUVLOS_LINK_P_NAV_MAX_SPEED_MPS = 0, ... */
-#define AUVLOS_LINK_PARAM_ENUMERATOR(id, name, member, kind, last) AUVLOS_LINK_P_##name = id,
+#define AUVLOS_LINK_PARAM_ENUMERATOR(id, name, member, kind, last) AUVLOS_LINK_P_##name = (id),
 enum auvlos_link_param_id { AUVLOS_LINK_PARAMS(AUVLOS_LINK_PARAM_ENUMERATOR) AUVLOS_LINK_PARAM_COUNT };
 #undef AUVLOS_LINK_PARAM_ENUMERATOR
 
