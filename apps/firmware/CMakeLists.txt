@@ -252,4 +252,5 @@ if(AUVLOS_FW_SCALAR STREQUAL "float")
   auvlos_fw_fil_test("an image that does not answer is refused within the timeout" no-answer fw_fil_${fw}
                      --other-image $<TARGET_FILE:fw_example_${fw}>)
   auvlos_fw_fil_test("SIGTERM stops the run and QEMU with it" sigterm fw_fil_${fw})
+  auvlos_fw_fil_test("QEMU killed mid-mission ends the run as link_lost with its outputs" qemu-killed fw_fil_${fw})
 endif()

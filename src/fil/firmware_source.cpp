@@ -16,6 +16,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "auvlos/link/link.h"
@@ -270,6 +271,11 @@ struct FirmwareTickSource::Impl {
 
   [[nodiscard]] std::string gone() {
     std::string why = "the link closed";
+    // A closed link is mostly QEMU ending: give the kernel a moment to report how.
+    const Clock::time_point until = Clock::now() + std::chrono::milliseconds(500);
+    while (qemu && !qemu->exited() && Clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     if (qemu && qemu->exited()) {
       why = "QEMU ended (" + qemu->exitDescription() + ")";
     }
@@ -715,6 +721,18 @@ MissionOutput<double> FirmwareTickSource::update(const NavState<double>& nav, do
   }
   while (m.delivered.size() > 64) {
     m.delivered.pop_front();
+  }
+  if (!ran) {
+    // The image answered without running its mission (not started, or the tick refused):
+    // nothing to fly, the actuators keep their command.
+    m.event(t_s, "not_running");
+    return m.heldOutput();
+  }
+  if (!std::isfinite(c.rudder_rad) || !std::isfinite(c.stern_plane_rad) || !std::isfinite(c.rpm)) {
+    // The core's outputs are finite by contract: an image that breaks it is refused tick by
+    // tick, as an actuator node refuses a non-finite setpoint.
+    m.event(t_s, "non_finite_command");
+    return m.heldOutput();
   }
   MissionOutput<double> out = link::missionOutput(c);
   out.guidance.segment += m.segment_offset;

@@ -295,6 +295,30 @@ def case_sigterm(args):
     check(not os.path.exists(os.path.join(out, "log.csv")), "no log written")
 
 
+def case_qemu_killed(args):
+    """QEMU killed mid-mission (SIGKILL, as an emulator crash): the host sees its link close,
+    ends the run as link_lost (exit 1) with the log and summary written, and says why."""
+    out = os.path.join(args.out, "killed")
+    cmd = [args.auvsim, args.scenario, "--out", out, "--no-plots", "-q", "--firmware", args.image]
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    qemu = []
+    deadline = time.monotonic() + 60
+    while not qemu and time.monotonic() < deadline and p.poll() is None:
+        time.sleep(0.05)
+        qemu = children_of(p.pid)
+    time.sleep(2.0)  # past the set-up (about a hundred exchanges), before the end (some seconds)
+    for q in qemu:
+        os.kill(q, signal.SIGKILL)
+    _, err = p.communicate(timeout=60)
+    check(bool(qemu), f"QEMU ran as auvsim's child ({qemu})")
+    check(p.returncode == 1 and "firmware link lost" in err and "QEMU ended (killed by signal 9)" in err,
+          f"exit 1, the link lost, QEMU's end named (exit {p.returncode}: {err.strip()})")
+    s = json.load(open(os.path.join(out, "summary.json"), encoding="utf-8"))
+    check(s["status"] == "link_lost" and not s["reached"], f"status {s['status']}")
+    check(s["firmware"]["events"][-1]["event"] == "link_lost", "the last link event is the loss")
+    check(len(rows(out)) > 10, "the log up to the loss is written")
+
+
 CASES = {
     "float-three-wp": case_float_three_wp,
     "double-three-wp": case_double_three_wp,
@@ -307,6 +331,7 @@ CASES = {
     "budget": case_budget,
     "no-answer": case_no_answer,
     "sigterm": case_sigterm,
+    "qemu-killed": case_qemu_killed,
 }
 
 

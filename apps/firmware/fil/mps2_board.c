@@ -11,11 +11,13 @@
  *    masked: a pending UART, Ethernet or timer interrupt wakes it, no handler runs;
  *  - SysTick clocked from the 25 MHz board clock as the tick-cost counter: one count per 40
  *    instructions under QEMU's -icount shift=0 (1 ns per instruction).
- * Boot count in a .noinit variable, which the start-up code does not clear. */
+ * Boot count in a .noinit variable, which the start-up code does not clear. A fault resets
+ * the board (SYSRESETREQ). */
 #include <stdint.h>
 #include <string.h>
 
 #include "auvlos/link/link.h"
+#include "common/startup.h"
 #include "fil/board.h"
 
 /* Largest link frame sent in one packet. */
@@ -197,6 +199,14 @@ void fil_board_hang(void) {
 void NMI_Handler(void) {}
 
 void fil_board_kick_watchdog(void) { WDOG_INTCLR = 1u; }
+
+/* A fault (startup.c's handlers): reset the board, as a vehicle would after putting its
+ * actuators in a safe state; the host sees the new HELLO and sets the mission up again. */
+void auvlos_fw_fault(void) {
+  REG(0xE000ED0Cu) = 0x05FA0004u; /* AIRCR: VECTKEY | SYSRESETREQ */
+  for (;;) {
+  }
+}
 
 static size_t eth_receive(uint8_t* out, size_t capacity) {
   size_t n = 0;
