@@ -12,6 +12,7 @@ input (one message naming the file, no traceback); 3 matplotlib or numpy missing
 """
 
 import argparse
+import csv
 import math
 import os
 import sys
@@ -41,7 +42,8 @@ HELP_EPILOG = """inputs:
                     Without one the figures are drawn without the path (a note says so).
 
 figures (in --out): plan.png, depth.png, track_errors.png, attitude.png, actuators.png,
-lyapunov.png, overview.png.
+lyapunov.png, overview.png; and firmware.png for a firmware-in-the-loop run (a log with
+the column fw_instructions: auvsim --firmware).
 
 exit codes: 0 written; 2 missing or garbled input; 3 matplotlib/numpy missing
 (install python3-matplotlib python3-numpy: cmake/deps.sh plots)."""
@@ -52,6 +54,8 @@ REQUIRED_COLUMNS = (
     "y_e_m", "z_e_m", "V_e_m2")
 # Each tail fin's state and command (logs before the per-fin columns lack them).
 FIN_COLUMNS = tuple(f"delta_{k}_rad" for k in range(1, 5)) + tuple(f"delta_{k}_cmd_rad" for k in range(1, 5))
+# The firmware-in-the-loop columns (auvsim --firmware; docs/firmware-in-the-loop.md): firmware.png.
+FIRMWARE_COLUMNS = ("fw_instructions", "fw_over_budget", "link_event")
 V_E_FLOOR_M2 = 1e-6              # V_e below this is drawn at this value on the log axis [m^2]
 
 
@@ -94,7 +98,34 @@ def read_log(path):
         for c in FIN_COLUMNS:
             log.pop(c, None)
     log["segment"] = log["segment"].astype(int)
+    log.update(read_firmware_columns(path))
     return log
+
+
+def read_firmware_columns(path):
+    """The firmware-in-the-loop columns of a log read by read_log, or {} when it has none: the
+    image's cost per tick (an empty cell where it did not run the tick), its over-budget flag and
+    the link's event names."""
+    cost, over, events = [], [], []
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            header = next(reader, None) or []
+            if not all(c in header for c in FIRMWARE_COLUMNS):
+                return {}
+            idx = [header.index(c) for c in FIRMWARE_COLUMNS]
+            for row in reader:
+                if not row:
+                    continue
+                try:
+                    cost.append(float(row[idx[0]]) if row[idx[0]] else math.nan)
+                    over.append(float(row[idx[1]]))
+                except ValueError:
+                    raise InputError(f"{path}:{reader.line_num}: not a number in a firmware column") from None
+                events.append(row[idx[2]])
+    except OSError as exc:
+        raise InputError(f"cannot read {path}: {exc.strerror}") from None
+    return {"fw_instructions": np.array(cost), "fw_over_budget": np.array(over), "link_event": events}
 
 
 def find_scenario(args, run_dir):
@@ -389,6 +420,37 @@ def fig_lyapunov(log, summary, switches, out_dir):
     return save(fig, out_dir, "lyapunov.png")
 
 
+def fig_firmware(log, summary, switches, out_dir):
+    """The image's instructions per logged tick, its budget, and the link's events."""
+    fw = summary.get("firmware") or {}
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    t = log["t_s"]
+    cost = log["fw_instructions"]
+    ran = np.isfinite(cost)
+    ax.plot(t[ran], cost[ran], ".", ms=2, color="tab:blue", label="instructions of the tick (logged ticks)")
+    over = ran & (log["fw_over_budget"] > 0)
+    if np.any(over):
+        ax.plot(t[over], cost[over], "x", color="tab:red", label="over the budget")
+    budget = fw.get("budget_instructions")
+    top = np.nanmax(cost) if np.any(ran) else 1.0
+    if isinstance(budget, (int, float)) and budget <= 2 * top:
+        ax.axhline(budget, color="tab:red", lw=1, ls="--", label=f"budget {budget:.0f}")
+    elif isinstance(budget, (int, float)):
+        ax.plot([], [], " ", label=f"budget {budget:.0f} (off the scale)")
+    events = [(ti, e) for ti, e in zip(t, log["link_event"]) if e]
+    for k, (ti, e) in enumerate(events[:40]):
+        ax.axvline(ti, color="tab:orange", lw=0.8, alpha=0.6, label="link event" if k == 0 else None)
+    mark_switches(ax, switches, label=False)
+    ax.set_ylim(0, 1.15 * top)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("instructions per tick")
+    name = fw.get("name", "")
+    ax.set_title(run_title(summary, f"Firmware in the loop: {name} on {fw.get('machine', '?')}"), loc="left")
+    ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
+    fig.tight_layout()
+    return save(fig, out_dir, "firmware.png")
+
+
 def fig_overview(log, sc, summary, switches, out_dir):
     fig = plt.figure(figsize=(15, 9))
     grid = fig.add_gridspec(3, 2, width_ratios=(1, 1.3))
@@ -451,6 +513,8 @@ def main(argv):
                    fig_errors(log, summary, switches, out_dir), fig_attitude(log, summary, switches, out_dir),
                    fig_actuators(log, sc, summary, switches, out_dir), fig_lyapunov(log, summary, switches, out_dir),
                    fig_overview(log, sc, summary, switches, out_dir)]
+        if "fw_instructions" in log:
+            written.append(fig_firmware(log, summary, switches, out_dir))
     except InputError as exc:
         print(f"plot_run.py: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -30,6 +30,7 @@ const char* toString(MissionStatus s) noexcept {
     case MissionStatus::kSurfaced: return "surfaced";
     case MissionStatus::kGrounded: return "grounded";
     case MissionStatus::kInterrupted: return "interrupted";
+    case MissionStatus::kLinkLost: return "link_lost";
   }
   return "unknown";
 }
@@ -101,6 +102,18 @@ MissionStatus plantFailure(PlantStatus p) {
   }
 }
 
+/// The host's own tick: the scenario's core Mission, set up as the loader validated it.
+class HostMissionSource final : public TickSource {
+ public:
+  void start(const Scenario& s, const SimPath& path) override { mission_ = run_detail::missionOf(s, path); }
+  MissionOutput<double> update(const NavState<double>& nav, double /*t_s*/, double dt_s) override {
+    return mission_->update(nav, dt_s);
+  }
+
+ private:
+  std::unique_ptr<SimMission> mission_;  ///< large: on the heap
+};
+
 /// Integrate the plant over one control period in equal sub-steps of at most kMaxPlantStep_s,
 /// the command and the current held over the period.
 PlantStatus stepPlant(VehiclePlant& plant, const ActuatorCommand& cmd, const Current& c, double dt_s) {
@@ -141,7 +154,9 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
   const std::unique_ptr<VehiclePlant> plant_owner = run_detail::initialPlant(s);
   VehiclePlant& plant = *plant_owner;
   CurrentModel current = run_detail::currentOf(s);
-  const std::unique_ptr<SimMission> mission = run_detail::missionOf(s, path);
+  HostMissionSource host_source;
+  TickSource& source = options.tick_source != nullptr ? *options.tick_source : static_cast<TickSource&>(host_source);
+  source.start(s, path);
   NavFaultInjector nav_source(s.navigation, s.sim.seed);
 
   const double dt = s.sim.dt_s;
@@ -157,7 +172,7 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
     // Navigation: truth -> noise and faults -> the core's tick (health check, path source,
     // controllers) -> commands.
     const NavState<double> nav_sample = nav_source.sample(t, navOf(plant.eta(), plant.nu()));
-    const MissionOutput<double> out = mission->update(nav_sample, dt);
+    const MissionOutput<double> out = source.update(nav_sample, t, dt);
     recorder.tick(t, pos, out, nav_source.faultActive(t));
     const ActuatorCommand cmd = plantCommand(out.command);
     const bool finished = out.guidance.finished;
@@ -168,12 +183,14 @@ RunResult runScenario(const Scenario& s, Observer& observer, const RunOptions& o
       status = MissionStatus::kDivergence;
     } else if (options.stop != nullptr && *options.stop != 0) {
       status = MissionStatus::kInterrupted;
+    } else if (source.lost()) {
+      status = MissionStatus::kLinkLost;
     } else if (k >= max_steps) {
       status = MissionStatus::kTimeLimit;
     } else {
       last = false;
     }
-    if (last || k % steps_per_log == 0) {
+    if (last || k % steps_per_log == 0 || source.logTick()) {
       observer.onSample(sampleOf(t, plant, nav_sample, out));
     }
     if (last) {
